@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(herbert VERSION 0.1 LANGUAGES C CXX)
+
+# Herbert: a physics simulation of Connell's can-collecting robot (MIT AI-TR 1151, 1989).
+
+option(HERBERT_WERROR "Treat compiler warnings as errors (the test build)" OFF)
+option(HERBERT_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+find_package(PkgConfig REQUIRED)
+# Double-precision Bullet: ray casts within 0.6 mm of exact (see shared/bullet-notes.md).
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(assimp REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Warnings for every project target; no FMA contraction so traces are bit-identical across builds.
+add_library(herbert_warnings INTERFACE)
+target_compile_options(herbert_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion -ffp-contract=off $<$<BOOL:${HERBERT_WERROR}>:-Werror>)
+add_library(herbert::warnings ALIAS herbert_warnings)
+
+add_subdirectory(sim)
+foreach(part controller cli)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
+
+if(HERBERT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

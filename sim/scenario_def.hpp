@@ -1,0 +1,77 @@
+#pragma once
+// A scenario file (scenarios/*.yaml) compiled into plain definitions: which world and robot,
+// where the robot starts, how long it runs, what counts as success or failure, and (until the
+// controller drives the body) a timed script of body-interface commands.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "sim/body_interface.hpp"
+
+namespace herbert::scenario {
+
+/// The robot's start: fixed, or drawn uniformly from a rectangle and a heading interval
+/// (from the trial's "placements" stream).
+struct StartPose {
+  Eigen::Vector2d at_m{0, 0};             ///< fixed position, or region min when drawn
+  std::optional<Eigen::Vector2d> region_max_m;  ///< set = position drawn in [at_m, region_max_m]
+  double heading_rad = 0.0;               ///< fixed heading, or interval low end when drawn
+  std::optional<double> heading_max_rad;  ///< set = heading drawn in [heading_rad, heading_max_rad]
+};
+
+/// From `at_s` on, the fields that are set replace the latched command.
+struct ScriptStep {
+  double at_s = 0.0;
+  int line = 0;  ///< where it stands in the file, for messages
+  std::optional<body::BaseDrive> translate;
+  std::optional<body::BaseDrive> rotate;
+  std::optional<body::ArmDirection> arm;
+  std::optional<body::FingerWires> fingers;
+};
+
+/// Some can is off its support by at least `min_lift_m` and lies between the jaws.
+struct CanHeld {
+  double min_lift_m = 0.05;
+};
+/// Some can stands upright (tilt under 10 degrees) with its centre inside the rectangle,
+/// or inside the world's home area when no rectangle is given.
+struct CanInArea {
+  std::optional<Eigen::Vector2d> min_m, max_m;
+};
+/// The robot's centre is inside the rectangle (or the home area when none is given).
+struct RobotInArea {
+  std::optional<Eigen::Vector2d> min_m, max_m;
+};
+/// Failure: any can tilts more than this from upright.
+struct CanFallen {
+  double tilt_rad = 0.7853981633974483;  ///< 45 degrees
+};
+
+using SuccessCriterion = std::variant<CanHeld, CanInArea, RobotInArea>;
+using FailureCriterion = std::variant<CanFallen>;
+
+struct ScenarioDef {
+  std::string file;            ///< absolute path it was loaded from
+  std::string name;
+  std::string world_file;      ///< absolute
+  std::string robot_file;      ///< absolute, a URDF
+  StartPose start;
+  double duration_s = 60.0;
+  double physics_rate_hz = 240.0;
+  double trace_rate_hz = 20.0;
+  std::uint64_t seed = 1;      ///< default seed; `herbert run --seed` overrides it
+  bool stop_on_success = true; ///< end the trial as soon as every success criterion holds
+  std::vector<SuccessCriterion> success;  ///< all must hold; empty = success if it runs to the end
+  std::vector<FailureCriterion> failure;  ///< any ends the trial as a failure
+  std::vector<ScriptStep> script;         ///< sorted by at_s
+};
+
+/// Loads and checks a scenario file; the world and robot files it names must exist (the trial
+/// and `herbert check` load and check them). Throws InputError (file:line: what was expected).
+ScenarioDef loadScenario(const std::string& path);
+
+}  // namespace herbert::scenario

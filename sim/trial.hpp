@@ -1,0 +1,56 @@
+#pragma once
+// One trial: build the world and the robot from a scenario, step the fixed-rate loop until an
+// end condition, and say how it ended. Nothing here reads the wall clock; the caller times it.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/scenario_def.hpp"
+
+namespace herbert {
+
+enum class Outcome { Success, Failure, Timeout, PhysicsError };
+std::string_view toString(Outcome outcome);  ///< "success", "failure", "timeout", "physics_error"
+
+/// Names of the columns of every TraceFrame, given once before the first frame.
+struct TraceHeader {
+  std::vector<std::string> joint_names;  ///< the robot's movable joints, in URDF order
+  std::vector<std::string> can_names;
+};
+
+/// The recorded state at one recorder tick. Poses are in the world frame, SI units.
+struct TraceFrame {
+  double time_s = 0.0;
+  double base_x_m = 0.0, base_y_m = 0.0, base_yaw_rad = 0.0;
+  std::vector<double> joint_positions;       ///< rad or m, as TraceHeader::joint_names
+  double hand_x_m = 0.0, hand_y_m = 0.0, hand_z_m = 0.0;  ///< fingertip centre
+  double hand_pitch_rad = 0.0;               ///< finger assembly pitch about the arm's lateral axis
+  /// Per can: x, y, z of its centre (m) and its tilt from upright (rad).
+  std::vector<double> cans;
+};
+
+/// Where recorded frames go (a CSV file, memory in tests). The digest does not depend on it.
+class TraceSink {
+ public:
+  virtual ~TraceSink() = default;
+  virtual void begin(const TraceHeader& header) = 0;
+  virtual void frame(const TraceFrame& frame) = 0;
+};
+
+struct TrialResult {
+  std::string scenario;       ///< the scenario's name
+  std::uint64_t seed = 0;
+  Outcome outcome = Outcome::Timeout;
+  std::string reason;         ///< a sentence saying why it ended
+  double sim_time_s = 0.0;
+  std::int64_t steps = 0;
+  std::string trace_digest;   ///< 16 hex digits: XXH3-64 of every recorded frame, bit for bit
+};
+
+/// Runs one trial. Bad input files throw InputError before the first step; a diverging
+/// simulation ends as Outcome::PhysicsError, naming the body and the time.
+TrialResult runTrial(const scenario::ScenarioDef& scenario, std::uint64_t seed, TraceSink* sink = nullptr);
+
+}  // namespace herbert
