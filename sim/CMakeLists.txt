@@ -10,4 +10,4 @@ add_library(herbert::sim ALIAS herbert_sim)
 target_include_directories(herbert_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(herbert_sim
   PUBLIC herbert::body_interface Eigen3::Eigen PkgConfig::BULLET yaml-cpp
-  PRIVATE PkgConfig::URDFDOM PkgConfig::XXHASH assimp::assimp herbert::warnings)
+  PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML PkgConfig::XXHASH assimp::assimp herbert::warnings)

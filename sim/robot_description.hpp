@@ -3,6 +3,8 @@
 // finite and positive with the triangle inequality, limits ordered, every mesh present and
 // readable by assimp, every sensor frame of the report present. Errors carry the XML line.
 
+#include <Eigen/Core>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,10 +15,32 @@ class ModelInterface;
 
 namespace herbert::robot {
 
+/// A kinematic loop URDF cannot express, declared as
+/// `<herbert:loop_closure name link_a point_a link_b point_b/>`: the two points (each in its
+/// link's URDF frame, metres) are held together by a point-to-point constraint.
+struct LoopClosure {
+  std::string name;
+  std::string link_a, link_b;
+  Eigen::Vector3d point_a{0, 0, 0}, point_b{0, 0, 0};
+};
+
+/// Bullet's URDF contact extension: `<contact><lateral_friction value/>...</contact>` in a link.
+struct ContactDef {
+  double lateral_friction = 0.6;
+  double spinning_friction = 0.0;
+};
+
 struct RobotDescription {
   std::string file;                              ///< absolute path of the URDF
   std::shared_ptr<urdf::ModelInterface> model;   ///< urdfdom's parse, already validated
+  std::vector<LoopClosure> loop_closures;
+  std::map<std::string, ContactDef> contacts;    ///< by link name; absent = defaults
+  /// Visual mesh files (absolute) by link name, checked readable by assimp.
+  std::map<std::string, std::vector<std::string>> meshes;
 };
+
+/// Sensor frames every Herbert URDF must carry (report 3.2, 4.1, 5.1).
+std::vector<std::string> requiredFrames();
 
 /// Loads and checks a URDF. Throws InputError (file:line: what was expected).
 RobotDescription loadRobot(const std::string& path);

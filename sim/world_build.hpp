@@ -1,7 +1,11 @@
 #pragma once
 // Turns a WorldDef into Bullet objects inside a dynamics world: the floor, every static part,
 // and the cans as free rigid bodies (drawn placements use the trial's "placements" stream).
-// Each collision object's user index is its material index, so sensors can look it up.
+//
+// Tagging: every collision object made here carries userIndex2 = kWorldObjectTag and
+// userIndex = its material index (into WorldDef::materials). materialOf reads the index back
+// only where the tag is present, so robot links (userIndex -1 by Bullet's default, or anything
+// their owner puts there) never pass for a material. Others must not set userIndex2 to the tag.
 
 #include <memory>
 #include <string>
@@ -16,6 +20,13 @@ class btCollisionObject;
 
 namespace herbert::world {
 
+/// The userIndex2 of every collision object of a BuiltWorld ("WRLD" in ASCII).
+inline constexpr int kWorldObjectTag = 0x57524c44;
+
+/// Torsional friction of a can about its contact normal: without it a can held by its sides
+/// tips in the jaws (shared/bullet-notes.md, "Holding a 15 g can").
+inline constexpr double kCanSpinningFriction = 0.002;
+
 struct BuiltCan {
   std::string name;
   btRigidBody* body = nullptr;  ///< owned by BuiltWorld
@@ -25,7 +36,8 @@ struct BuiltCan {
 
 class BuiltWorld {
  public:
-  /// Adds everything to `dynamics`; removes it again on destruction.
+  /// Adds everything to `dynamics` (which must outlive this); removes it again on destruction.
+  /// Throws InputError when a drawn can finds no room, before anything is added.
   BuiltWorld(const WorldDef& def, btDynamicsWorld& dynamics, Rng& placements);
   ~BuiltWorld();
   BuiltWorld(const BuiltWorld&) = delete;
@@ -39,9 +51,13 @@ class BuiltWorld {
 
  private:
   struct Impl;
-  const WorldDef& def_;
+  WorldDef def_;  ///< a copy: the caller's may go away
   std::vector<BuiltCan> cans_;
   std::unique_ptr<Impl> impl_;
 };
+
+/// Inertia of an empty can about its centre, as a thin closed aluminium shell of even wall
+/// (side and both ends), kg m^2: (about a diameter, about a diameter, about the axis).
+Eigen::Vector3d canInertia(double mass_kg, double radius_m, double height_m);
 
 }  // namespace herbert::world

@@ -1,0 +1,10 @@
+#pragma once
+// The exit statuses of `herbert`, the same for every subcommand (design.md: bad input exits 2).
+
+namespace herbert::cli {
+
+inline constexpr int kExitRan = 0;           ///< did what was asked, whatever a trial's outcome
+inline constexpr int kExitInternalError = 1; ///< a bug, or results that could not be written
+inline constexpr int kExitBadInput = 2;      ///< a malformed input file, or a usage error
+
+}  // namespace herbert::cli

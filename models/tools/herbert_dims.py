@@ -1,0 +1,61 @@
+"""Herbert's dimensions, in metres and kilograms, in one place for the URDF and mesh writers.
+
+Figures from the report (MIT AI-TR 1151) are marked with their section; the rest are not given
+in the report and are chosen here (marked "chosen").
+"""
+import math
+
+INCH = 0.0254
+
+# Base (1, 5.1): 18" diameter, about 4 ft tall.
+BASE_RADIUS = 9 * INCH
+BASE_HEIGHT = 48 * INCH
+BASE_CLEARANCE = 0.01      # chosen: collider starts above the floor (wheels are not modelled as bodies)
+BASE_MASS = 40.0           # chosen: batteries, boards, laser
+
+# Arm (3.1): planar, twin parallelograms, 10 lb.
+SHOULDER = (0.20, 0.0, 1.00)   # chosen: on the front face, so the reach covers the logical workspace
+UPPER_ARM_LENGTH = 0.60        # chosen: reaches the far low corner (0.896 m out, floor) with margin
+FOREARM_LENGTH = 0.60
+ARM_BAR_WIDTH = 0.03
+ARM_BAR_DEPTH = 0.04
+ROD_RADIUS = 0.006
+# Parallelogram offsets: directions chosen away from every link direction in the joint ranges,
+# so neither loop passes through its degenerate (collinear) configuration.
+ROD1_OFFSET = (0.08 * math.cos(math.radians(120)), 0.0, 0.08 * math.sin(math.radians(120)))
+ROD2_OFFSET = (0.06, 0.0, 0.0)
+UPPER_ARM_MASS = 1.6
+FOREARM_MASS = 1.2
+ROD1_MASS = 0.25
+ROD2_MASS = 0.20
+BRACKET_MASS = 0.30
+HAND_MASS = 0.50
+FINGER_ASSEMBLY_MASS = 0.25
+JAW_MASS = 0.10                 # each; arm total 4.5 kg (3.1: "weighs only 10 pounds")
+
+# Hand (3.1, 3.2): fingers 3" long, opening 0 to 4.25", finger assembly pivoted at its front edge.
+HAND_PLATE_CENTRE = (0.0, 0.0, -0.02)
+HAND_PLATE_SIZE = (0.10, 0.14, 0.03)
+PIVOT_IN_HAND = (0.05, 0.0, -0.035)        # front edge of the hand plate
+CROSSBAR_CENTRE = (-0.05, 0.0, -0.0125)    # in the finger assembly frame (at the pivot)
+CROSSBAR_SIZE = (0.06, 0.14, 0.02)
+JAW_ROOT = (-0.05, 0.0, -0.025)            # jaw joints, in the finger assembly frame
+JAW_LENGTH = 3 * INCH
+JAW_DEPTH = 0.05
+JAW_THICKNESS = 0.012
+JAW_TRAVEL = 4.25 * INCH / 2               # each jaw; separation 0 to 108 mm
+FINGER_BEAM_HEIGHT = 1 * INCH              # 3.2: "roughly 1 inch up from the tips"
+HAND_IR_POS = (0.05, 0.06, -0.04)          # leading edge of the hand, left sensor (right mirrors)
+HAND_IR_INWARD = math.radians(45)          # 3.2
+HAND_IR_DOWN = math.radians(30)            # 3.2
+
+# Sensor heights (5.1): compass about 24" up; ring heights chosen below and above the panels.
+COMPASS_HEIGHT = 24 * INCH
+IR_BOTTOM_COUNT, IR_BOTTOM_HEIGHT = 16, 0.30
+IR_TOP_COUNT, IR_TOP_HEIGHT = 14, 0.95
+
+# Light-striper (4.1): laser and mirror on top, camera lower on the tube and to one side.
+STRIPER_X = 0.14
+LASER_POS = (STRIPER_X, 0.0, 1.20)
+CAMERA_POS = (STRIPER_X, 0.10, 1.02)
+CAMERA_TILT_DOWN = math.radians(20)

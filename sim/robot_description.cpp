@@ -1,0 +1,262 @@
+#include "sim/robot_description.hpp"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "sim/input_error.hpp"
+
+namespace herbert::robot {
+
+std::vector<std::string> requiredFrames() {
+  std::vector<std::string> frames;
+  for (int k = 0; k < 16; ++k) frames.push_back((k < 10 ? "ir_bottom_0" : "ir_bottom_") + std::to_string(k));
+  for (int k = 0; k < 14; ++k) frames.push_back((k < 10 ? "ir_top_0" : "ir_top_") + std::to_string(k));
+  for (const char* f : {"compass", "laser_emitter", "striper_camera", "hand_ir_left", "hand_ir_right", "finger_beam",
+                        "tip_switch_left_front", "tip_switch_left_back", "tip_switch_right_front",
+                        "tip_switch_right_back"})
+    frames.emplace_back(f);
+  return frames;
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Reads the URDF's XML once more with line numbers and checks what urdfdom does not.
+class Checker {
+ public:
+  Checker(std::string file, RobotDescription& out) : file_(std::move(file)), out_(out) {}
+
+  void run(const TiXmlElement& robot) {
+    if (std::string(robot.Value()) != "robot") fail(robot, "expected the root element <robot>");
+    for (const TiXmlElement* e = robot.FirstChildElement(); e; e = e->NextSiblingElement()) {
+      const std::string tag = e->Value();
+      if (tag == "link") link(*e);
+    }
+    for (const TiXmlElement* e = robot.FirstChildElement(); e; e = e->NextSiblingElement()) {
+      const std::string tag = e->Value();
+      if (tag == "joint") joint(*e);
+      else if (tag == "herbert:loop_closure") loopClosure(*e);
+    }
+    for (const auto& [name, line] : mimics_)
+      if (!joints_.count(name)) failAt(line, "mimic names joint '" + name + "', which does not exist");
+    for (const auto& frame : requiredFrames())
+      if (!links_.count(frame)) failAt(robot.Row(), "missing the sensor frame link '" + frame + "'");
+  }
+
+ private:
+  [[noreturn]] void failAt(int line, const std::string& message) const { throw InputError(file_, line, message); }
+  [[noreturn]] void fail(const TiXmlElement& e, const std::string& message) const { failAt(e.Row(), message); }
+
+  std::string attribute(const TiXmlElement& e, const char* name) const {
+    const char* v = e.Attribute(name);
+    if (!v || !*v) fail(e, std::string("<") + e.Value() + "> needs the attribute '" + name + "'");
+    return v;
+  }
+
+  std::vector<double> numbers(const TiXmlElement& e, const char* name, std::size_t count, const char* fallback) const {
+    const char* raw = e.Attribute(name);
+    const std::string text = raw ? raw : fallback ? fallback : "";
+    if (!raw && !fallback) fail(e, std::string("<") + e.Value() + "> needs the attribute '" + name + "'");
+    std::istringstream in(text);
+    std::vector<double> values;
+    std::string word;
+    while (in >> word) {
+      char* end = nullptr;
+      const double v = std::strtod(word.c_str(), &end);
+      if (*end != '\0' || !std::isfinite(v))
+        fail(e, std::string("'") + name + "' of <" + e.Value() + "> must be finite numbers, got '" + text + "'");
+      values.push_back(v);
+    }
+    if (values.size() != count)
+      fail(e, std::string("'") + name + "' of <" + e.Value() + "> must be " + std::to_string(count) +
+                  " numbers, got '" + text + "'");
+    return values;
+  }
+
+  double number(const TiXmlElement& e, const char* name, double min, const char* what) const {
+    const double v = numbers(e, name, 1, nullptr)[0];
+    if (v < min) fail(e, std::string("'") + name + "' of <" + e.Value() + "> must be " + what);
+    return v;
+  }
+
+  void origin(const TiXmlElement& parent) const {
+    if (const TiXmlElement* o = parent.FirstChildElement("origin")) {
+      numbers(*o, "xyz", 3, "0 0 0");
+      numbers(*o, "rpy", 3, "0 0 0");
+    }
+  }
+
+  void link(const TiXmlElement& e) {
+    const std::string name = attribute(e, "name");
+    if (!links_.insert(name).second) fail(e, "duplicate link name '" + name + "'");
+    if (const TiXmlElement* in = e.FirstChildElement("inertial")) {
+      inertial(*in);
+      massive_.insert(name);
+    }
+    for (const TiXmlElement* g = e.FirstChildElement(); g; g = g->NextSiblingElement()) {
+      const std::string tag = g->Value();
+      if (tag == "visual" || tag == "collision") {
+        origin(*g);
+        const TiXmlElement* geometry = g->FirstChildElement("geometry");
+        if (!geometry || !geometry->FirstChildElement()) fail(*g, "<" + tag + "> needs a <geometry> with a shape");
+        shape(name, *geometry->FirstChildElement(), tag == "collision");
+      }
+    }
+    if (const TiXmlElement* c = e.FirstChildElement("contact")) {
+      ContactDef contact;
+      if (const TiXmlElement* f = c->FirstChildElement("lateral_friction"))
+        contact.lateral_friction = number(*f, "value", 0.0, ">= 0");
+      if (const TiXmlElement* f = c->FirstChildElement("spinning_friction"))
+        contact.spinning_friction = number(*f, "value", 0.0, ">= 0");
+      out_.contacts[name] = contact;
+    }
+  }
+
+  void inertial(const TiXmlElement& e) const {
+    origin(e);
+    const TiXmlElement* mass = e.FirstChildElement("mass");
+    if (!mass) fail(e, "<inertial> needs a <mass>");
+    if (numbers(*mass, "value", 1, nullptr)[0] <= 0.0) fail(*mass, "mass must be a finite number > 0 kg");
+    const TiXmlElement* in = e.FirstChildElement("inertia");
+    if (!in) fail(e, "<inertial> needs an <inertia>");
+    auto get = [&](const char* n) { return numbers(*in, n, 1, nullptr)[0]; };
+    Eigen::Matrix3d I;
+    I << get("ixx"), get("ixy"), get("ixz"), get("ixy"), get("iyy"), get("iyz"), get("ixz"), get("iyz"), get("izz");
+    const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+    if (p.minCoeff() <= 0.0) fail(*in, "inertia must be positive definite (principal moments > 0 kg m^2)");
+    // A rigid body's principal moments obey the triangle inequality: each at most the sum of the others.
+    const double slack = 1e-9 * p.sum();
+    if (p[0] + p[1] < p[2] - slack || p[0] + p[2] < p[1] - slack || p[1] + p[2] < p[0] - slack)
+      fail(*in, "inertia violates the triangle inequality (each principal moment must be <= the sum of the others)");
+  }
+
+  void shape(const std::string& link_name, const TiXmlElement& s, bool collision) {
+    const std::string kind = s.Value();
+    if (kind == "box") {
+      for (double v : numbers(s, "size", 3, nullptr))
+        if (v <= 0.0) fail(s, "box size must be three numbers > 0 m");
+    } else if (kind == "cylinder") {
+      number(s, "radius", 1e-6, "> 0 m");
+      number(s, "length", 1e-6, "> 0 m");
+    } else if (kind == "sphere") {
+      number(s, "radius", 1e-6, "> 0 m");
+    } else if (kind == "mesh") {
+      if (collision) fail(s, "collision shapes must be primitives (box, cylinder, sphere); meshes are for visuals");
+      const fs::path given = attribute(s, "filename");
+      const fs::path full = given.is_absolute() ? given : fs::path(file_).parent_path() / given;
+      std::error_code ec;
+      if (!fs::is_regular_file(full, ec)) fail(s, "mesh file not found: '" + full.string() + "'");
+      Assimp::Importer importer;
+      const aiScene* scene = importer.ReadFile(full.string(), aiProcess_Triangulate);
+      bool has_faces = false;
+      for (unsigned i = 0; scene && i < scene->mNumMeshes; ++i) has_faces |= scene->mMeshes[i]->mNumFaces > 0;
+      if (!has_faces) fail(s, "cannot read the mesh '" + full.string() + "' (assimp: " + importer.GetErrorString() + ")");
+      if (s.Attribute("scale")) numbers(s, "scale", 3, nullptr);
+      out_.meshes[link_name].push_back(full.string());
+    } else {
+      fail(s, "unknown shape <" + kind + "> (expected box, cylinder, sphere or mesh)");
+    }
+  }
+
+  void joint(const TiXmlElement& e) {
+    const std::string name = attribute(e, "name");
+    if (!joints_.insert(name).second) fail(e, "duplicate joint name '" + name + "'");
+    const std::string type = attribute(e, "type");
+    static const std::set<std::string> kTypes{"revolute", "continuous", "prismatic", "fixed"};
+    if (!kTypes.count(type)) fail(e, "joint type '" + type + "' is not supported (revolute, continuous, prismatic, fixed)");
+    for (const char* end : {"parent", "child"}) {
+      const TiXmlElement* p = e.FirstChildElement(end);
+      if (!p) fail(e, std::string("joint '") + name + "' needs a <" + end + ">");
+      const std::string link_name = attribute(*p, "link");
+      if (!links_.count(link_name)) fail(*p, "joint '" + name + "' names link '" + link_name + "', which does not exist");
+      if (std::string(end) == "child" && !children_.insert(link_name).second)
+        fail(*p, "link '" + link_name + "' is the child of two joints");
+    }
+    origin(e);
+    if (const TiXmlElement* a = e.FirstChildElement("axis")) {
+      const auto v = numbers(*a, "xyz", 3, nullptr);
+      if (std::hypot(v[0], v[1], v[2]) < 1e-9) fail(*a, "joint axis must not be zero");
+    }
+    if (type != "fixed") {
+      const std::string child = attribute(*e.FirstChildElement("child"), "link");
+      if (!massive_.count(child)) fail(e, "the child link '" + child + "' of a moving joint needs an <inertial>");
+    }
+    if (type == "revolute" || type == "prismatic") {
+      const TiXmlElement* l = e.FirstChildElement("limit");
+      if (!l) fail(e, "a " + type + " joint needs a <limit>");
+      const double lower = numbers(*l, "lower", 1, "0")[0], upper = numbers(*l, "upper", 1, "0")[0];
+      if (lower > upper) fail(*l, "joint limit lower must be <= upper");
+      if (numbers(*l, "effort", 1, nullptr)[0] < 0.0) fail(*l, "joint effort must be >= 0");
+      if (numbers(*l, "velocity", 1, nullptr)[0] < 0.0) fail(*l, "joint velocity must be >= 0");
+    }
+    if (const TiXmlElement* d = e.FirstChildElement("dynamics")) {
+      if (numbers(*d, "damping", 1, "0")[0] < 0.0) fail(*d, "joint damping must be >= 0");
+      if (numbers(*d, "friction", 1, "0")[0] < 0.0) fail(*d, "joint friction must be >= 0");
+    }
+    if (const TiXmlElement* m = e.FirstChildElement("mimic")) {
+      mimics_.emplace_back(attribute(*m, "joint"), m->Row());
+      numbers(*m, "multiplier", 1, "1");
+      numbers(*m, "offset", 1, "0");
+    }
+  }
+
+  void loopClosure(const TiXmlElement& e) {
+    LoopClosure c;
+    c.name = attribute(e, "name");
+    c.link_a = attribute(e, "link_a");
+    c.link_b = attribute(e, "link_b");
+    for (const auto* l : {&c.link_a, &c.link_b})
+      if (!links_.count(*l)) fail(e, "loop closure '" + c.name + "' names link '" + *l + "', which does not exist");
+    if (c.link_a == c.link_b) fail(e, "a loop closure joins two different links");
+    const auto a = numbers(e, "point_a", 3, nullptr), b = numbers(e, "point_b", 3, nullptr);
+    c.point_a = {a[0], a[1], a[2]};
+    c.point_b = {b[0], b[1], b[2]};
+    out_.loop_closures.push_back(c);
+  }
+
+  std::string file_;
+  RobotDescription& out_;
+  std::set<std::string> links_, joints_, children_, massive_;
+  std::vector<std::pair<std::string, int>> mimics_;
+};
+
+}  // namespace
+
+RobotDescription loadRobot(const std::string& path) {
+  std::error_code ec;
+  const std::string file = fs::weakly_canonical(fs::path(path), ec).string();
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "cannot open the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  if (text.str().find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path, 0, "the file is empty");
+
+  TiXmlDocument doc;
+  doc.Parse(text.str().c_str());
+  if (doc.Error()) throw InputError(path, doc.ErrorRow(), std::string("malformed XML: ") + doc.ErrorDesc());
+  const TiXmlElement* root = doc.RootElement();
+  if (!root) throw InputError(path, 1, "expected the root element <robot>");
+
+  RobotDescription out;
+  out.file = file;
+  Checker(path, out).run(*root);
+
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+  out.model = urdf::parseURDF(text.str());
+  if (!out.model) throw InputError(path, root->Row(), "urdfdom rejected the robot (a loop, or several root links?)");
+  return out;
+}
+
+}  // namespace herbert::robot

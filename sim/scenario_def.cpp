@@ -1,0 +1,239 @@
+#include "sim/scenario_def.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <limits>
+#include <numbers>
+#include <utility>
+
+#include "sim/yaml_reader.hpp"
+
+// The schema is documented for users in scenarios/README.md and at the top of scenarios/smoke.yaml;
+// keep the three in step.
+
+namespace herbert::scenario {
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+/// Physics rates outside this range are either too coarse for the contacts of the fingers or
+/// so fine that a trial would take hours; neither is a setting anybody means.
+constexpr double kMinPhysicsRateHz = 30.0;
+constexpr double kMaxPhysicsRateHz = 2000.0;
+/// A day of simulated time: far beyond any experiment of the report (a run is about 2 minutes).
+constexpr double kMaxDurationS = 86400.0;
+
+/// The name becomes the default results directory (results/<name>), so it must be one plain
+/// path component.
+std::string readName(const yaml::Value& value) {
+  const std::string name = value.string();
+  const auto allowed = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+           c == '.';
+  };
+  bool ok = name.front() != '.';
+  for (char c : name) ok = ok && allowed(c);
+  if (!ok)
+    value.fail("expected a name of letters, digits, '_', '-' and '.' not starting with '.' (it names the results "
+               "directory), got '" + name + "'");
+  return name;
+}
+
+/// A rectangle on the floor given as `min_m: [x, y]` and `max_m: [x, y]`.
+std::pair<Eigen::Vector2d, Eigen::Vector2d> readRectangle(yaml::Map& map) {
+  const Eigen::Vector2d min_m = map.required("min_m").vector<2>();
+  const yaml::Value max_value = map.required("max_m");
+  const Eigen::Vector2d max_m = max_value.vector<2>();
+  if (max_m.x() < min_m.x() || max_m.y() < min_m.y())
+    max_value.fail("expected max_m at least min_m in x and in y");
+  return {min_m, max_m};
+}
+
+/// An optional rectangle: both corners, or neither (then the world's home area stands in).
+std::pair<std::optional<Eigen::Vector2d>, std::optional<Eigen::Vector2d>> readArea(const yaml::Value& value) {
+  yaml::Map map(value);
+  std::pair<std::optional<Eigen::Vector2d>, std::optional<Eigen::Vector2d>> area;
+  const bool has_min = map.has("min_m"), has_max = map.has("max_m");
+  if (has_min != has_max) map.fail("expected both min_m and max_m, or neither (for the world's home area)");
+  if (has_min) {
+    const auto [min_m, max_m] = readRectangle(map);
+    area = {min_m, max_m};
+  }
+  map.finish();
+  return area;
+}
+
+StartPose readStart(const yaml::Value& value) {
+  yaml::Map map(value);
+  StartPose start;
+  const auto at = map.optional("at_m");
+  const auto region = map.optional("region");
+  if (at && region) region->fail("expected either at_m or region, not both");
+  if (!at && !region) map.fail("expected at_m: [x, y] or region: {min_m: [x, y], max_m: [x, y]}");
+  if (at) {
+    start.at_m = at->vector<2>();
+  } else {
+    yaml::Map rect(*region);
+    const auto [min_m, max_m] = readRectangle(rect);
+    rect.finish();
+    start.at_m = min_m;
+    start.region_max_m = max_m;
+  }
+
+  // A heading is a number, or an interval [lo, hi] to draw from.
+  const yaml::Range heading_range{-360.0, 360.0};
+  const yaml::Value heading = map.required("heading_deg");
+  if (heading.isSequence()) {
+    const Eigen::Vector2d lo_hi = heading.vector<2>(heading_range);
+    if (lo_hi[1] < lo_hi[0]) heading.fail("expected heading_deg [lo, hi] with lo <= hi");
+    start.heading_rad = lo_hi[0] * kRadPerDeg;
+    start.heading_max_rad = lo_hi[1] * kRadPerDeg;
+  } else {
+    start.heading_rad = heading.number(heading_range) * kRadPerDeg;
+  }
+  map.finish();
+  return start;
+}
+
+/// A mapping holding exactly one of `kinds`; returns which, with its value.
+std::pair<std::string, yaml::Value> readTagged(yaml::Map& map, const std::vector<std::string>& kinds) {
+  std::optional<std::pair<std::string, yaml::Value>> found;
+  for (const auto& kind : kinds) {
+    auto v = map.optional(kind);
+    if (!v) continue;
+    if (found) v->fail("expected one criterion per list item; '" + found->first + "' is already given");
+    found.emplace(kind, *v);
+  }
+  map.finish();  // names an unknown kind before the generic complaint below
+  if (!found) {
+    std::string list;
+    for (const auto& k : kinds) list += (list.empty() ? "" : ", ") + k;
+    map.fail("expected one of: " + list);
+  }
+  return *found;
+}
+
+SuccessCriterion readSuccess(const yaml::Value& item) {
+  yaml::Map map(item);
+  const auto [kind, value] = readTagged(map, {"can_held", "can_in_area", "robot_in_area"});
+  if (kind == "can_held") {
+    yaml::Map m(value);
+    CanHeld held;
+    if (auto lift = m.optional("min_lift_m")) held.min_lift_m = lift->number(yaml::Range::positive());
+    m.finish();
+    return held;
+  }
+  const auto [min_m, max_m] = readArea(value);
+  if (kind == "can_in_area") return CanInArea{min_m, max_m};
+  return RobotInArea{min_m, max_m};
+}
+
+FailureCriterion readFailure(const yaml::Value& item) {
+  yaml::Map map(item);
+  const auto [kind, value] = readTagged(map, {"can_fallen"});
+  yaml::Map m(value);
+  CanFallen fallen;
+  if (auto tilt = m.optional("tilt_deg")) fallen.tilt_rad = tilt->number({1e-9, 180.0}) * kRadPerDeg;
+  m.finish();
+  return fallen;
+}
+
+body::BaseDrive readDrive(const yaml::Value& value) {
+  const std::string word = value.oneOf({"increase", "decrease", "hold"});
+  if (word == "increase") return body::BaseDrive::Increase;
+  if (word == "decrease") return body::BaseDrive::Decrease;
+  return body::BaseDrive::Hold;
+}
+
+body::ArmDirection readArm(const yaml::Value& value) {
+  using body::ArmDirection;
+  static const std::vector<std::pair<std::string, ArmDirection>> words = {
+      {"stop", ArmDirection::Stop},
+      {"up", ArmDirection::Up},
+      {"down", ArmDirection::Down},
+      {"out", ArmDirection::Out},
+      {"in", ArmDirection::In},
+      {"out_up", ArmDirection::OutUp},
+      {"out_down", ArmDirection::OutDown},
+      {"in_up", ArmDirection::InUp},
+      {"in_down", ArmDirection::InDown},
+      {"out_slightly_down", ArmDirection::OutSlightlyDown},
+      {"down_slightly_out", ArmDirection::DownSlightlyOut},
+  };
+  std::vector<std::string> names;
+  for (const auto& [name, direction] : words) names.push_back(name);
+  const std::string word = value.oneOf(names);
+  return std::find_if(words.begin(), words.end(), [&](const auto& entry) { return entry.first == word; })->second;
+}
+
+/// The two finger wires (3.3): hold = both, none = neither (the servo keeps its setpoint).
+body::FingerWires readFingers(const yaml::Value& value) {
+  const std::string word = value.oneOf({"open", "close", "hold", "none"});
+  if (word == "open") return {true, false};
+  if (word == "close") return {false, true};
+  if (word == "hold") return {true, true};
+  return {false, false};
+}
+
+std::vector<ScriptStep> readScript(const yaml::Value& value, double duration_s) {
+  std::vector<ScriptStep> script;
+  for (const auto& item : value.sequence()) {
+    yaml::Map map(item);
+    ScriptStep step;
+    step.line = item.line();
+    const yaml::Value at = map.required("at_s");
+    step.at_s = at.number({0.0, duration_s});
+    if (!script.empty() && step.at_s < script.back().at_s)
+      at.fail("expected steps in time order: at_s no less than the step before (line " +
+              std::to_string(script.back().line) + "), got '" + at.node().Scalar() + "'");
+    if (auto v = map.optional("translate")) step.translate = readDrive(*v);
+    if (auto v = map.optional("rotate")) step.rotate = readDrive(*v);
+    if (auto v = map.optional("arm")) step.arm = readArm(*v);
+    if (auto v = map.optional("fingers")) step.fingers = readFingers(*v);
+    map.finish();
+    if (!step.translate && !step.rotate && !step.arm && !step.fingers)
+      item.fail("expected a step to set at least one of translate, rotate, arm, fingers");
+    script.push_back(step);
+  }
+  return script;
+}
+
+/// `key: {rate_hz: N}`, N in range.
+std::optional<double> readRate(yaml::Map& map, const std::string& key, yaml::Range range) {
+  auto value = map.optional(key);
+  if (!value) return std::nullopt;
+  yaml::Map m(*value);
+  const double rate_hz = m.required("rate_hz").number(range);
+  m.finish();
+  return rate_hz;
+}
+
+}  // namespace
+
+ScenarioDef loadScenario(const std::string& path) {
+  const yaml::Value root = yaml::loadFile(path);
+  yaml::Map map(root);
+  ScenarioDef def;
+  std::error_code ec;
+  def.file = std::filesystem::weakly_canonical(std::filesystem::absolute(path), ec).string();
+  def.name = readName(map.required("name"));
+  def.world_file = map.required("world").existingPath();
+  def.robot_file = map.required("robot").existingPath();
+  def.start = readStart(map.required("start"));
+  def.duration_s = map.required("duration_s").number({std::numeric_limits<double>::min(), kMaxDurationS});
+  if (auto rate = readRate(map, "physics", {kMinPhysicsRateHz, kMaxPhysicsRateHz})) def.physics_rate_hz = *rate;
+  // Recording faster than the physics steps would only repeat frames.
+  if (auto rate = readRate(map, "trace", {std::numeric_limits<double>::min(), def.physics_rate_hz}))
+    def.trace_rate_hz = *rate;
+  if (auto v = map.optional("seed")) def.seed = v->unsignedInteger();
+  if (auto v = map.optional("stop_on_success")) def.stop_on_success = v->boolean();
+  if (auto v = map.optional("success"))
+    for (const auto& item : v->sequence()) def.success.push_back(readSuccess(item));
+  if (auto v = map.optional("failure"))
+    for (const auto& item : v->sequence()) def.failure.push_back(readFailure(item));
+  if (auto v = map.optional("script")) def.script = readScript(*v, def.duration_s);
+  map.finish();
+  return def;
+}
+
+}  // namespace herbert::scenario

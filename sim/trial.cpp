@@ -1,0 +1,236 @@
+#include "sim/trial.hpp"
+
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <xxhash.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "sim/robot_description.hpp"
+#include "sim/scheduler.hpp"
+#include "sim/simulation.hpp"
+#include "sim/world_def.hpp"
+
+namespace herbert {
+
+std::string_view toString(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::Success: return "success";
+    case Outcome::Failure: return "failure";
+    case Outcome::Timeout: return "timeout";
+    case Outcome::PhysicsError: return "physics_error";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using namespace scenario;
+
+/// How often the end conditions are judged: often enough to stop promptly, cheap enough to ignore.
+constexpr double kJudgePeriod_s = 0.1;
+/// A can counts as standing while its tilt stays below this.
+constexpr double kUprightTilt_rad = 10.0 * M_PI / 180.0;
+
+robot::PlanarPose drawStart(const StartPose& s, Rng& placements) {
+  robot::PlanarPose p{s.at_m.x(), s.at_m.y(), s.heading_rad};
+  if (s.region_max_m) {
+    p.x_m = uniform(placements, s.at_m.x(), s.region_max_m->x());
+    p.y_m = uniform(placements, s.at_m.y(), s.region_max_m->y());
+  }
+  if (s.heading_max_rad) p.yaw_rad = uniform(placements, s.heading_rad, *s.heading_max_rad);
+  return p;
+}
+
+bool inside(const Eigen::Vector2d& p, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  return p.x() >= lo.x() && p.y() >= lo.y() && p.x() <= hi.x() && p.y() <= hi.y();
+}
+
+/// The scenario's end conditions, judged against the simulation.
+class Judge {
+ public:
+  Judge(const ScenarioDef& scenario, const Simulation& sim) : scenario_(scenario), sim_(sim) {
+    for (const auto& can : sim.world().cans()) start_z_.push_back(can.body->getWorldTransform().getOrigin().z());
+  }
+
+  std::optional<std::string> failure() const {
+    for (const auto& f : scenario_.failure) {
+      const auto& fallen = std::get<CanFallen>(f);
+      for (const auto& can : sim_.world().cans())
+        if (const double t = Simulation::tilt(can); t > fallen.tilt_rad)
+          return "can '" + can.name + "' fell over (tilt " + std::to_string(t * 180 / M_PI) + " deg)";
+    }
+    return std::nullopt;
+  }
+
+  /// Empty when every criterion holds; otherwise the first that does not.
+  std::optional<std::string> unmet() const {
+    for (const auto& c : scenario_.success) {
+      if (const auto* held = std::get_if<CanHeld>(&c)) {
+        if (!canHeld(*held)) return "no can held " + std::to_string(held->min_lift_m) + " m up";
+      } else if (const auto* area = std::get_if<CanInArea>(&c)) {
+        if (!canInArea(*area)) return "no can standing in the area";
+      } else if (const auto* robot = std::get_if<RobotInArea>(&c)) {
+        const auto pose = sim_.body().basePose();
+        const auto [lo, hi] = bounds(robot->min_m, robot->max_m);
+        if (!inside({pose.x_m, pose.y_m}, lo, hi)) return "the robot is not in the area";
+      }
+    }
+    return std::nullopt;
+  }
+
+ private:
+  std::pair<Eigen::Vector2d, Eigen::Vector2d> bounds(const std::optional<Eigen::Vector2d>& lo,
+                                                     const std::optional<Eigen::Vector2d>& hi) const {
+    const auto& w = sim_.world().def();
+    return {lo.value_or(w.home_min_m), hi.value_or(w.home_max_m)};
+  }
+
+  bool canHeld(const CanHeld& c) const {
+    const Eigen::Vector3d tips = sim_.fingertipCentre();
+    const auto& cans = sim_.world().cans();
+    for (std::size_t i = 0; i < cans.size(); ++i) {
+      const btVector3 p = cans[i].body->getWorldTransform().getOrigin();
+      const double lateral = std::hypot(p.x() - tips.x(), p.y() - tips.y());
+      const double above_tips = p.z() - tips.z();
+      // Between the jaws: its axis near the fingertip centre, its centre above the tips.
+      if (p.z() - start_z_[i] >= c.min_lift_m && lateral < cans[i].radius_m && above_tips > 0.0 &&
+          above_tips < cans[i].height_m)
+        return true;
+    }
+    return false;
+  }
+
+  bool canInArea(const CanInArea& c) const {
+    const auto [lo, hi] = bounds(c.min_m, c.max_m);
+    for (const auto& can : sim_.world().cans()) {
+      const btVector3 p = can.body->getWorldTransform().getOrigin();
+      if (inside({p.x(), p.y()}, lo, hi) && Simulation::tilt(can) < kUprightTilt_rad) return true;
+    }
+    return false;
+  }
+
+  const ScenarioDef& scenario_;
+  const Simulation& sim_;
+  std::vector<double> start_z_;
+};
+
+/// Streams every recorded number, bit for bit, into an XXH3-64 digest.
+class Digest {
+ public:
+  Digest() : state_(XXH3_createState()) { XXH3_64bits_reset(state_.get()); }
+  void add(double v) { XXH3_64bits_update(state_.get(), &v, sizeof v); }
+  std::string hex() const {
+    char out[17];
+    std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(XXH3_64bits_digest(state_.get())));
+    return out;
+  }
+
+ private:
+  struct Free {
+    void operator()(XXH3_state_t* s) const { XXH3_freeState(s); }
+  };
+  std::unique_ptr<XXH3_state_t, Free> state_;
+};
+
+TraceFrame record(const Simulation& sim) {
+  TraceFrame f;
+  f.time_s = sim.time_s();
+  const auto pose = sim.body().basePose();
+  f.base_x_m = pose.x_m;
+  f.base_y_m = pose.y_m;
+  f.base_yaw_rad = pose.yaw_rad;
+  for (const auto& j : sim.body().movableJoints()) f.joint_positions.push_back(sim.body().jointPosition(j));
+  const Eigen::Vector3d tips = sim.fingertipCentre();
+  f.hand_x_m = tips.x();
+  f.hand_y_m = tips.y();
+  f.hand_z_m = tips.z();
+  f.hand_pitch_rad = sim.handPitch();
+  for (const auto& can : sim.world().cans()) {
+    const btVector3 p = can.body->getWorldTransform().getOrigin();
+    f.cans.insert(f.cans.end(), {p.x(), p.y(), p.z(), Simulation::tilt(can)});
+  }
+  return f;
+}
+
+void digest(Digest& d, const TraceFrame& f) {
+  for (double v : {f.time_s, f.base_x_m, f.base_y_m, f.base_yaw_rad, f.hand_x_m, f.hand_y_m, f.hand_z_m, f.hand_pitch_rad})
+    d.add(v);
+  for (double v : f.joint_positions) d.add(v);
+  for (double v : f.cans) d.add(v);
+}
+
+std::string at(double t_s) {
+  std::ostringstream out;
+  out.precision(3);
+  out << std::fixed << " at t=" << t_s << " s";
+  return out.str();
+}
+
+}  // namespace
+
+TrialResult runTrial(const ScenarioDef& scenario, std::uint64_t seed, TraceSink* sink) {
+  const world::WorldDef world = world::loadWorld(scenario.world_file);
+  const robot::RobotDescription robot = robot::loadRobot(scenario.robot_file);
+  Rng placements = stream(seed, "placements");
+  const robot::PlanarPose start = drawStart(scenario.start, placements);
+  Simulation sim(world, robot, start, scenario.physics_rate_hz, placements);
+
+  TrialResult result;
+  result.scenario = scenario.name;
+  result.seed = seed;
+  Scheduler clock(sim.step_s());
+  const int recorder = clock.add("recorder", 1.0 / scenario.trace_rate_hz);
+  const int judge = clock.add("judge", kJudgePeriod_s);
+  if (sink) {
+    TraceHeader header;
+    header.joint_names = sim.body().movableJoints();
+    for (const auto& can : sim.world().cans()) header.can_names.push_back(can.name);
+    sink->begin(header);
+  }
+  Digest trace_digest;
+  Judge judging(scenario, sim);
+  body::ActuatorCommands commands;
+  std::size_t next_step = 0;
+  const auto total_steps = static_cast<std::int64_t>(std::llround(scenario.duration_s / sim.step_s()));
+
+  auto finish = [&](Outcome outcome, std::string reason) {
+    result.outcome = outcome;
+    result.reason = std::move(reason);
+    result.sim_time_s = sim.time_s();
+    result.steps = sim.steps();
+    result.trace_digest = trace_digest.hex();
+    return result;
+  };
+
+  for (std::int64_t step = 0;; ++step) {
+    if (clock.due(recorder, step)) {
+      const TraceFrame frame = record(sim);
+      digest(trace_digest, frame);
+      if (sink) sink->frame(frame);
+    }
+    if (clock.due(judge, step) || step == total_steps) {
+      if (auto fell = judging.failure()) return finish(Outcome::Failure, *fell + at(sim.time_s()));
+      const auto unmet = judging.unmet();
+      if (!unmet && (scenario.stop_on_success || step == total_steps) && !scenario.success.empty())
+        return finish(Outcome::Success, "every success criterion held" + at(sim.time_s()));
+      if (step == total_steps)
+        return scenario.success.empty()
+                   ? finish(Outcome::Success, "ran its full duration")
+                   : finish(Outcome::Timeout, "the duration ran out: " + *unmet + at(sim.time_s()));
+    }
+    while (next_step < scenario.script.size() && scenario.script[next_step].at_s <= sim.time_s() + 0.5 * sim.step_s()) {
+      const auto& s = scenario.script[next_step++];
+      if (s.translate) commands.translate = *s.translate;
+      if (s.rotate) commands.rotate = *s.rotate;
+      if (s.arm) commands.arm = *s.arm;
+      if (s.fingers) commands.fingers = *s.fingers;
+    }
+    sim.step(commands);
+    if (auto bad = sim.health()) return finish(Outcome::PhysicsError, *bad + at(sim.time_s()));
+  }
+}
+
+}  // namespace herbert
