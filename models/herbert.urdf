@@ -33,7 +33,6 @@
     <origin xyz="0.16 0 1.06928203" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-0.698132" upper="1.64061" effort="0" velocity="10"/>
-    <mimic joint="shoulder" multiplier="1" offset="0"/>
     <dynamics damping="0.01" friction="0"/>
   </joint>
   <link name="elbow_bracket">
@@ -47,7 +46,6 @@
     <origin xyz="0.6 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.64061" upper="0.698132" effort="0" velocity="10"/>
-    <mimic joint="shoulder" multiplier="-1" offset="0"/>
     <dynamics damping="0.01" friction="0"/>
   </joint>
   <link name="forearm">
@@ -74,7 +72,6 @@
     <origin xyz="0.06 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-2.49582" upper="-0.506145" effort="0" velocity="10"/>
-    <mimic joint="elbow" multiplier="1" offset="0"/>
     <dynamics damping="0.01" friction="0"/>
   </joint>
   <link name="hand">
@@ -88,7 +85,6 @@
     <origin xyz="0.6 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
     <limit lower="0.506145" upper="2.49582" effort="0" velocity="10"/>
-    <mimic joint="elbow" multiplier="-1" offset="0"/>
     <dynamics damping="0.01" friction="0"/>
   </joint>
   <link name="finger_assembly">

@@ -43,12 +43,14 @@ void BaseDrive::setCommands(body::BaseDrive translate, body::BaseDrive rotate) {
 }
 
 void BaseDrive::update(double dt_s) {
-  until_sample_s_ -= dt_s;
-  if (until_sample_s_ <= 0.0) {
+  // Sample the latched commands on the base's own period, counted in whole steps so the
+  // instants do not drift.
+  if (static_cast<double>(steps_) * dt_s + 0.5 * dt_s >= static_cast<double>(samples_) * def_.command_period_s) {
     translate_ = latched_translate_;
     rotate_ = latched_rotate_;
-    until_sample_s_ += def_.command_period_s;
+    ++samples_;
   }
+  ++steps_;
   wheel_speed_mps_ = slew(wheel_speed_mps_, sign(translate_) * def_.speed_mps, def_.accel_mps2 * dt_s);
   steer_rate_radps_ = slew(steer_rate_radps_, sign(rotate_) * def_.turn_rate_radps, def_.turn_accel_radps2 * dt_s);
 
@@ -62,13 +64,26 @@ void BaseDrive::update(double dt_s) {
   if (std::abs(body_rate_radps_) < 1e-9 && std::abs(rate) < def_.breakaway_rate_radps) rate = 0.0;
   body_rate_radps_ = rate;
 
-  const double yaw = body_.basePose().yaw_rad;
-  motor_x_->setVelocityTarget(wheel_speed_mps_ * std::cos(yaw), 1.0);
-  motor_y_->setVelocityTarget(wheel_speed_mps_ * std::sin(yaw), 1.0);
-  motor_yaw_->setVelocityTarget(body_rate_radps_, 1.0);
-  motor_x_->setMaxAppliedImpulse(def_.drive_force_n * dt_s);
-  motor_y_->setMaxAppliedImpulse(def_.drive_force_n * dt_s);
-  motor_yaw_->setMaxAppliedImpulse(def_.drive_torque_nm * dt_s);
+  // The wheels roll along a track: the body is pulled onto it, and where something holds the
+  // body back the wheels slip, so the track never runs further than the slip distance ahead.
+  const auto pose = body_.basePose();
+  const Eigen::Vector3d at(pose.x_m, pose.y_m, pose.yaw_rad);
+  const Eigen::Vector3d velocity(wheel_speed_mps_ * std::cos(pose.yaw_rad), wheel_speed_mps_ * std::sin(pose.yaw_rad),
+                                 body_rate_radps_);
+  if (steps_ == 1) track_ = at;
+  track_ += velocity * dt_s;
+  Eigen::Vector2d lag = track_.head<2>() - at.head<2>();
+  if (lag.norm() > def_.slip_m) lag *= def_.slip_m / lag.norm();
+  track_.head<2>() = at.head<2>() + lag;
+  track_.z() = at.z() + std::clamp(track_.z() - at.z(), -def_.slip_rad, def_.slip_rad);
+
+  const double kp = dt_s / def_.tracking_time_s;
+  btMultiBodyJointMotor* motors[3] = {motor_x_.get(), motor_y_.get(), motor_yaw_.get()};
+  for (int i = 0; i < 3; ++i) {
+    motors[i]->setVelocityTarget(velocity[i], 1.0);
+    motors[i]->setPositionTarget(track_[i], kp);
+    motors[i]->setMaxAppliedImpulse((i < 2 ? def_.drive_force_n : def_.drive_torque_nm) * dt_s);
+  }
 }
 
 void BaseDrive::sense(double dt_s) {

@@ -8,6 +8,9 @@
 #include <cmath>
 #include <memory>
 
+#include <Eigen/Core>
+#include <cstdint>
+
 #include "sim/body_interface.hpp"
 
 class btMultiBodyDynamicsWorld;
@@ -31,6 +34,9 @@ struct BaseDriveDef {
   double breakaway_rate_radps = 0.08; ///< stiction: the body starts turning only above this steering rate
   double drive_force_n = 150.0;       ///< traction limit of the three wheels
   double drive_torque_nm = 60.0;      ///< steering torque limit
+  double tracking_time_s = 0.05;      ///< the wheels pull the body back onto their track this fast
+  double slip_m = 0.02;               ///< beyond this lag behind their track the wheels slip
+  double slip_rad = 0.05;
   double stall_fraction = 0.25;       ///< stalled: moving slower than this share of the command...
   double stall_time_s = 0.5;          ///< ...for this long while the drive pushes
 };
@@ -57,7 +63,9 @@ class BaseDrive {
   std::unique_ptr<btMultiBodyJointMotor> motor_x_, motor_y_, motor_yaw_;
   body::BaseDrive latched_translate_ = body::BaseDrive::Hold, latched_rotate_ = body::BaseDrive::Hold;
   body::BaseDrive translate_ = body::BaseDrive::Hold, rotate_ = body::BaseDrive::Hold;
-  double until_sample_s_ = 0.0;
+  std::int64_t steps_ = 0;
+  std::int64_t samples_ = 0;       ///< command samples taken so far
+  Eigen::Vector3d track_{0, 0, 0};  ///< where the wheels have carried the body: x, y, yaw
   double wheel_speed_mps_ = 0.0;   ///< along the heading
   double steer_rate_radps_ = 0.0;  ///< the wheels' steering rate
   double play_rad_ = 0.0;          ///< position within the backlash, -backlash/2 .. +backlash/2

@@ -76,7 +76,7 @@ void HerbertHardware::beforeStep(double dt_s) {
   base_.update(dt_s);
   const double q = body_.multibody().getJointPos(pivot_link_);
   body_.multibody().addJointTorque(pivot_link_, pivot_preload_nm_ - def_.pivot_spring_nm_per_rad * q);
-  body_.beforeStep(dt_s);
+  body_.beforeStep();
 }
 
 void HerbertHardware::afterStep(double dt_s) { base_.sense(dt_s); }

@@ -15,7 +15,14 @@ namespace herbert {
 
 struct PhysicsWorldDef {
   double gravity_mps2 = 9.81;
-  int solver_iterations = 50;  ///< enough for the two parallelogram loops and a firm grasp
+  /// Enough for the two parallelogram loops and a firm grasp: at 50 iterations the hand keeps
+  /// level within 0.3 degrees and the loops close within 1.2 mm across the workspace (20: 0.6
+  /// degrees and 2.8 mm).
+  int solver_iterations = 50;
+  /// Share of a joint constraint's position error corrected per step (Bullet's default 0.2
+  /// lets the loaded parallelogram loops open by 3 mm). Contacts keep Bullet's 0.2: a harsher
+  /// correction squeezes a gripped can out of the jaws.
+  double error_reduction = 0.5;
 };
 
 class PhysicsWorld {

@@ -6,7 +6,7 @@
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <BulletDynamics/Featherstone/btMultiBodyPoint2Point.h>
@@ -25,11 +25,8 @@ namespace {
 
 constexpr double kVirtualMass_kg = 0.01;      ///< the planar slides: light, so the base's own mass dominates
 constexpr double kVirtualInertia_kgm2 = 1e-4;
-constexpr double kConstraintImpulse_Ns = 1e4; ///< loop closures: never the weak link
-/// A mimic follower's effort limit (N m or N): far above any load, so the mimic holds.
-constexpr double kMimicEffort = 1e3;
-/// Share of a mimic's position error corrected per step.
-constexpr double kMimicGain = 0.5;
+constexpr double kConstraintImpulse_Ns = 1e4; ///< loops and mimics: never the weak link
+constexpr double kMimicErp = 0.2;             ///< a gear constraint's default ERP of 0 drifts (bullet-notes)
 constexpr double kMaxStartGap_m = 1e-3;
 
 Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
@@ -250,11 +247,17 @@ RobotBody::RobotBody(const RobotDescription& description, btMultiBodyDynamicsWor
       add(std::make_unique<btMultiBodyJointLimitConstraint>(body_.get(), link, joint->limits->lower,
                                                             joint->limits->upper));
     if (joint->mimic) {
-      auto follower = std::make_unique<btMultiBodyJointMotor>(body_.get(), link, 0.0, 0.0);
-      follower->setErp(1.0);
-      mimics_.push_back({link, joint_links_.at(joint->mimic->joint_name), joint->mimic->multiplier,
-                         joint->mimic->offset, follower.get()});
-      add(std::move(follower));
+      // The gear holds q_this + ratio * q_leader = target, so ratio = -multiplier, target = offset.
+      auto gear = std::make_unique<btMultiBodyGearConstraint>(body_.get(), link, body_.get(),
+                                                              joint_links_.at(joint->mimic->joint_name), btVector3(0, 0, 0),
+                                                              btVector3(0, 0, 0), btMatrix3x3::getIdentity(),
+                                                              btMatrix3x3::getIdentity());
+      gear->setGearRatio(-joint->mimic->multiplier);
+      gear->setRelativePositionTarget(joint->mimic->offset);
+      gear->setErp(kMimicErp);
+      gear->setMaxAppliedImpulse(kConstraintImpulse_Ns);
+      mimics_.push_back({link, joint_links_.at(joint->mimic->joint_name), joint->mimic->multiplier, joint->mimic->offset});
+      add(std::move(gear));
     }
   }
   for (const auto& loop : description.loop_closures) {
@@ -267,7 +270,7 @@ RobotBody::RobotBody(const RobotDescription& description, btMultiBodyDynamicsWor
     auto p2p = std::make_unique<btMultiBodyPoint2Point>(body_.get(), c.link_a, body_.get(), c.link_b, toBt(c.pivot_a),
                                                         toBt(c.pivot_b));
     p2p->setMaxAppliedImpulse(kConstraintImpulse_Ns);
-    if (!getenv("NOP2P")) add(std::move(p2p));
+    add(std::move(p2p));
   }
   if (const double gap = maxLoopGap(); gap > kMaxStartGap_m)
     throw InputError(description.file, 0,
@@ -307,14 +310,9 @@ double RobotBody::maxLoopGap() const {
   return gap;
 }
 
-void RobotBody::beforeStep(double dt_s) {
+void RobotBody::beforeStep() {
   for (int link = 3; link < body_->getNumLinks(); ++link)
     if (damping_[link] > 0.0) body_->addJointTorque(link, -damping_[link] * body_->getJointVel(link));
-  for (const auto& m : mimics_) {
-    m.motor->setVelocityTarget(m.multiplier * body_->getJointVel(m.leader), 1.0);
-    m.motor->setPositionTarget(m.multiplier * body_->getJointPos(m.leader) + m.offset, kMimicGain);
-    m.motor->setMaxAppliedImpulse(kMimicEffort * dt_s);
-  }
 }
 
 double RobotBody::maxMimicError() const {

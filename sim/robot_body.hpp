@@ -14,7 +14,6 @@
 #include "sim/robot_description.hpp"
 
 class btMultiBody;
-class btMultiBodyJointMotor;
 class btMultiBodyDynamicsWorld;
 
 namespace herbert::robot {
@@ -58,9 +57,8 @@ class RobotBody {
 
   /// Largest gap (m) among the loop closures: how well the parallelograms are closed.
   double maxLoopGap() const;
-  /// Applies the URDF joint damping as joint torques and aims the mimic followers at their
-  /// leaders; call once before each step.
-  void beforeStep(double dt_s);
+  /// Applies the URDF joint damping as joint torques; call once before each step.
+  void beforeStep();
   /// Largest error (rad or m) of any mimic joint against its leader.
   double maxMimicError() const;
   /// Name of each multibody link: "planar_x", "planar_y", then each group's URDF frame link.
@@ -85,11 +83,10 @@ class RobotBody {
     Eigen::Vector3d pivot_a, pivot_b;  ///< in the COM frames
   };
   std::vector<Closure> closures_;
-  /// A mimic joint, held to multiplier * leader + offset by a motor constraint.
+  /// A mimic joint, held to multiplier * leader + offset by a gear constraint.
   struct Mimic {
     int link, leader;
     double multiplier, offset;
-    btMultiBodyJointMotor* motor;  ///< owned with the other constraints
   };
   std::vector<Mimic> mimics_;
   double total_mass_kg_ = 0.0;

@@ -28,11 +28,13 @@ bool onFloor(const LoadContext& context, const Eigen::Vector2d& min_m, const Eig
                               {max_m.x() + reach_m, min_m.y() - reach_m}}) >= 0;
 }
 
-}  // namespace
-
+/// How far a can reaches from its centre on the floor plan: its radius standing, the half
+/// diagonal of its side view lying (whatever its yaw), m.
 double planRadius(const CanDef& can) {
   return can.upright ? can.radius_m : std::hypot(can.height_m / 2, can.radius_m);
 }
+
+}  // namespace
 
 CanDefaults readCanDefaults(const yaml::Value& value, const LoadContext& context) {
   yaml::Map map(value);

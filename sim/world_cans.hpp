@@ -21,8 +21,4 @@ CanDefaults readCanDefaults(const yaml::Value& value, const LoadContext& context
 /// Reads one entry of `cans:`: one fixed can, or `count` cans drawn from a region.
 void readCan(const yaml::Value& item, const CanDefaults& defaults, LoadContext& context);
 
-/// How far a can reaches from its centre line on the floor plan: its radius standing, the half
-/// diagonal of its side view lying (any yaw), m.
-double planRadius(const CanDef& can);
-
 }  // namespace herbert::world

@@ -55,8 +55,7 @@ def col_cyl(centre, r, h, rpy=(0, 0, 0)):
     w(f'    <collision><origin xyz="{f(*centre)}" rpy="{f(*rpy)}"/><geometry><cylinder radius="{r:.6g}" length="{h:.6g}"/></geometry></collision>')
 
 
-def joint(name, kind, parent, child, xyz, rpy=(0, 0, 0), axis=None, limit=None, mimic=None, damping=None,
-          multiplier=1):
+def joint(name, kind, parent, child, xyz, rpy=(0, 0, 0), axis=None, limit=None, mimic=None, damping=None):
     w(f'  <joint name="{name}" type="{kind}">')
     w(f'    <parent link="{parent}"/><child link="{child}"/>')
     w(f'    <origin xyz="{f(*xyz)}" rpy="{f(*rpy)}"/>')
@@ -66,7 +65,7 @@ def joint(name, kind, parent, child, xyz, rpy=(0, 0, 0), axis=None, limit=None, 
         lo, hi, effort, vel = limit
         w(f'    <limit lower="{lo:.6g}" upper="{hi:.6g}" effort="{effort:.6g}" velocity="{vel:.6g}"/>')
     if mimic:
-        w(f'    <mimic joint="{mimic}" multiplier="{multiplier}" offset="0"/>')
+        w(f'    <mimic joint="{mimic}" multiplier="1" offset="0"/>')
     if damping is not None:
         w(f'    <dynamics damping="{damping:.6g}" friction="0"/>')
     w("  </joint>")
@@ -111,7 +110,7 @@ col_cyl((L1 / 2, 0, 0), d.ROD_RADIUS, L1, rpy=(0, math.pi / 2, 0))
 w("  </link>")
 rod1_pivot = tuple(s + o for s, o in zip(d.SHOULDER, d.ROD1_OFFSET))
 joint("rod_upper_pivot", "revolute", "base_link", "rod_upper", rod1_pivot, axis=PITCH,
-      limit=(math.radians(-40), math.radians(94), 0, 10), damping=0.01, mimic="shoulder")
+      limit=(math.radians(-40), math.radians(94), 0, 10), damping=0.01)
 
 w('  <link name="elbow_bracket">')
 inertial(d.BRACKET_MASS, (0, 0, 0), box_inertia(d.BRACKET_MASS, 0.10, 0.06, 0.10))
@@ -119,7 +118,7 @@ visual("elbow_bracket")
 col_box((0, 0, 0), (0.10, 0.06, 0.10))
 w("  </link>")
 joint("elbow_bracket_pivot", "revolute", "upper_arm", "elbow_bracket", (L1, 0, 0), axis=PITCH,
-      limit=(math.radians(-94), math.radians(40), 0, 10), damping=0.01, mimic="shoulder", multiplier=-1)
+      limit=(math.radians(-94), math.radians(40), 0, 10), damping=0.01)
 
 # Second parallelogram: forearm, front rod, hand (keeps the hand level, 3.1).
 w('  <link name="forearm">')
@@ -136,7 +135,7 @@ visual("rod_fore")
 col_cyl((L2 / 2, 0, 0), d.ROD_RADIUS, L2, rpy=(0, math.pi / 2, 0))
 w("  </link>")
 joint("rod_fore_pivot", "revolute", "elbow_bracket", "rod_fore", d.ROD2_OFFSET, axis=PITCH,
-      limit=(math.radians(-143), math.radians(-29), 0, 10), damping=0.01, mimic="elbow")
+      limit=(math.radians(-143), math.radians(-29), 0, 10), damping=0.01)
 
 w('  <link name="hand">')
 inertial(d.HAND_MASS, d.HAND_PLATE_CENTRE, box_inertia(d.HAND_MASS, *d.HAND_PLATE_SIZE))
@@ -144,7 +143,7 @@ visual("hand")
 col_box(d.HAND_PLATE_CENTRE, d.HAND_PLATE_SIZE)
 w("  </link>")
 joint("wrist", "revolute", "forearm", "hand", (L2, 0, 0), axis=PITCH,
-      limit=(math.radians(29), math.radians(143), 0, 10), damping=0.01, mimic="elbow", multiplier=-1)
+      limit=(math.radians(29), math.radians(143), 0, 10), damping=0.01)
 
 # Finger assembly on a passive sprung pivot at the hand's front edge (3.2, wrist switch).
 # The spring is part of the simulated hardware (sim/hand_hardware), not of the URDF.
