@@ -26,9 +26,11 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # Warnings for every project target; no FMA contraction so traces are bit-identical across builds.
+# GCC 12's -Wrestrict misfires on std::string concatenation at -O2 (GCC bug 105329), so it is off.
 add_library(herbert_warnings INTERFACE)
 target_compile_options(herbert_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-  -Wno-sign-conversion -ffp-contract=off $<$<BOOL:${HERBERT_WERROR}>:-Werror>)
+  -Wno-sign-conversion $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict> -ffp-contract=off
+  $<$<BOOL:${HERBERT_WERROR}>:-Werror>)
 add_library(herbert::warnings ALIAS herbert_warnings)
 
 add_subdirectory(sim)
