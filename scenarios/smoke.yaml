@@ -29,15 +29,17 @@
 #         fingers: open | close | hold (both wires) | none (neither wire)
 #       each step sets at least one command; the others keep their latched value.
 #
-# This one: face the bench, drive up to it, wiggle, reach out and down, grasp and lift.
-# The timings are a first guess, to be tuned against the robot.
+# This one (worlds/lab.yaml: a bench 0.75 m high whose south edge is at y = 1.2, one can on it
+# at (0, 1.35)): drive 0.2 m up to the bench so the can sits at the arm's workspace centre
+# (0.737 m from the robot's axis), turn a little left and back, lift the hand over the bench
+# edge, reach out above the can, lower the open jaws round it, grasp and lift.
 name: smoke
 world: ../worlds/lab.yaml
 robot: ../models/herbert.urdf
 start:
   at_m: [0.0, 0.4]
   heading_deg: 90
-duration_s: 30
+duration_s: 40
 physics: {rate_hz: 240}
 trace: {rate_hz: 20}
 seed: 1
@@ -48,12 +50,14 @@ failure:
   - can_fallen: {tilt_deg: 45}
 script:
   - {at_s: 0.0, translate: increase}
-  - {at_s: 1.0, translate: hold}
-  - {at_s: 1.5, rotate: increase}
+  - {at_s: 0.8, translate: hold}
+  - {at_s: 1.0, rotate: increase}
+  - {at_s: 1.6, rotate: hold}
   - {at_s: 2.0, rotate: decrease}
-  - {at_s: 2.5, rotate: hold}
-  - {at_s: 3.0, arm: out, fingers: open}
-  - {at_s: 8.0, arm: down}
-  - {at_s: 14.0, arm: stop, fingers: close}
-  - {at_s: 16.0, arm: up, fingers: hold}
-  - {at_s: 20.0, arm: stop}
+  - {at_s: 2.6, rotate: hold}
+  - {at_s: 3.0, arm: out_up, fingers: open}
+  - {at_s: 8.0, arm: up}
+  - {at_s: 12.0, arm: out}
+  - {at_s: 20.5, arm: down}
+  - {at_s: 23.4, arm: stop, fingers: close}
+  - {at_s: 24.6, arm: up, fingers: hold}

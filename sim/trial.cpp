@@ -90,14 +90,16 @@ class Judge {
 
   bool canHeld(const CanHeld& c) const {
     const Eigen::Vector3d tips = sim_.fingertipCentre();
+    const double beam_z = sim_.body().linkFrame("finger_beam").translation().z();
     const auto& cans = sim_.world().cans();
     for (std::size_t i = 0; i < cans.size(); ++i) {
       const btVector3 p = cans[i].body->getWorldTransform().getOrigin();
       const double lateral = std::hypot(p.x() - tips.x(), p.y() - tips.y());
-      const double above_tips = p.z() - tips.z();
-      // Between the jaws: its axis near the fingertip centre, its centre above the tips.
-      if (p.z() - start_z_[i] >= c.min_lift_m && lateral < cans[i].radius_m && above_tips > 0.0 &&
-          above_tips < cans[i].height_m)
+      const double half_height = cans[i].height_m / 2;
+      // Between the jaws: its axis near the fingertip centre, and its side across the finger
+      // beam's height (the beam, 1" up from the tips, would see it: 3.2).
+      if (p.z() - start_z_[i] >= c.min_lift_m && lateral < cans[i].radius_m && p.z() - half_height < beam_z &&
+          p.z() + half_height > tips.z())
         return true;
     }
     return false;

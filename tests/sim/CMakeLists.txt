@@ -6,5 +6,6 @@ herbert_test(sim_tests sim
   base_drive_test.cpp
   scheduler_test.cpp
   physics_health_test.cpp
+  trial_test.cpp
   sim_fixtures.cpp)
 target_link_libraries(sim_tests PRIVATE herbert::sim)
