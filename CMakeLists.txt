@@ -33,6 +33,9 @@ target_compile_options(herbert_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
   $<$<BOOL:${HERBERT_WERROR}>:-Werror>)
 add_library(herbert::warnings ALIAS herbert_warnings)
 
+if(EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
 add_subdirectory(sim)
 foreach(part controller cli)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${part}/CMakeLists.txt)
