@@ -18,17 +18,19 @@ int dispatch(int argc, char** argv) {
   using namespace herbert::cli;
   CLI::App app{"Herbert: a physics simulation of Connell's can-collecting robot (MIT AI-TR 1151, 1989)", "herbert"};
   app.require_subcommand(1);
+  // Each subcommand: its options, and the action run once parsing has picked it.
+  int status = kExitInternalError;
   RunOptions run_options;
-  CLI::App* run = addRunCommand(app, run_options);
+  addRunCommand(app, run_options)->final_callback([&] { status = runScenario(run_options); });
   CheckOptions check_options;
-  addCheckCommand(app, check_options);
+  addCheckCommand(app, check_options)->final_callback([&] { status = checkFiles(check_options); });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // --help is a ParseError too, with status 0; every real usage error becomes 2.
     return app.exit(e) == 0 ? kExitRan : kExitBadInput;
   }
-  return run->parsed() ? runScenario(run_options) : checkFiles(check_options);
+  return status;
 }
 
 }  // namespace
