@@ -15,11 +15,20 @@ const double kDiagonalFromVertical_rad = std::atan(kWorkspaceWidth_m / kWorkspac
 /// SURFACE's "forward and slightly down" (3.4): the report gives no angle; chosen.
 constexpr double kSurfaceBelowHorizontal_rad = 15.0 * M_PI / 180.0;
 
+Eigen::Vector3d origin(const urdf::JointConstSharedPtr& joint) {
+  const auto& p = joint->parent_to_joint_origin_transform.position;
+  return {p.x, p.y, p.z};
+}
+
 Eigen::Vector3d jointOrigin(const urdf::ModelInterface& model, const std::string& file, const char* name) {
   const auto joint = model.getJoint(name);
   if (!joint) throw InputError(file, 0, std::string("the arm needs a joint named '") + name + "'");
-  const auto& p = joint->parent_to_joint_origin_transform.position;
-  return {p.x, p.y, p.z};
+  return origin(joint);
+}
+
+/// Where a frame link sits in its parent link (the URDF requires every sensor frame).
+Eigen::Vector3d frameOrigin(const urdf::ModelInterface& model, const char* frame) {
+  return origin(model.getLink(frame)->parent_joint);
 }
 
 }  // namespace
@@ -34,8 +43,8 @@ ArmGeometry ArmGeometry::fromDescription(const robot::RobotDescription& descript
   // Wrist -> pivot -> jaw root -> jaw tip (a tip switch frame), all level when the pivot rests.
   const Eigen::Vector3d pivot = jointOrigin(model, description.file, kFingerPivotJoint);
   const Eigen::Vector3d jaw = jointOrigin(model, description.file, kJawJoint);
-  const Eigen::Vector3d tip_front = jointOrigin(model, description.file, "tip_switch_left_front_mount");
-  const Eigen::Vector3d tip_back = jointOrigin(model, description.file, "tip_switch_left_back_mount");
+  const Eigen::Vector3d tip_front = frameOrigin(model, "tip_switch_left_front");
+  const Eigen::Vector3d tip_back = frameOrigin(model, "tip_switch_left_back");
   const Eigen::Vector3d tip = pivot + jaw + (tip_front + tip_back) / 2;
   g.tip_from_wrist_m = {tip.x(), tip.z()};
   const auto base = model.getRoot();

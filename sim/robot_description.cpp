@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 
+#include "sim/arm_kinematics.hpp"
 #include "sim/input_error.hpp"
 
 namespace herbert::robot {
@@ -27,6 +28,11 @@ std::vector<std::string> requiredFrames() {
                         "tip_switch_right_back"})
     frames.emplace_back(f);
   return frames;
+}
+
+std::vector<std::string> requiredJoints() {
+  return {arm::kShoulderJoint, arm::kElbowJoint, arm::kBracketJoint, arm::kWristJoint, arm::kJawJoint,
+          arm::kFingerPivotJoint};
 }
 
 namespace {
@@ -53,6 +59,8 @@ class Checker {
       if (!joints_.count(name)) failAt(line, "mimic names joint '" + name + "', which does not exist");
     for (const auto& frame : requiredFrames())
       if (!links_.count(frame)) failAt(robot.Row(), "missing the sensor frame link '" + frame + "'");
+    for (const auto& joint : requiredJoints())
+      if (!moving_joints_.count(joint)) failAt(robot.Row(), "missing the moving joint '" + joint + "' the hardware drives");
   }
 
  private:
@@ -190,6 +198,7 @@ class Checker {
       if (std::hypot(v[0], v[1], v[2]) < 1e-9) fail(*a, "joint axis must not be zero");
     }
     if (type != "fixed") {
+      moving_joints_.insert(name);
       const std::string child = attribute(*e.FirstChildElement("child"), "link");
       if (!massive_.count(child)) fail(e, "the child link '" + child + "' of a moving joint needs an <inertial>");
     }
@@ -228,7 +237,7 @@ class Checker {
 
   std::string file_;
   RobotDescription& out_;
-  std::set<std::string> links_, joints_, children_, massive_;
+  std::set<std::string> links_, joints_, moving_joints_, children_, massive_;
   std::vector<std::pair<std::string, int>> mimics_;
 };
 

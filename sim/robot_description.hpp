@@ -41,6 +41,8 @@ struct RobotDescription {
 
 /// Sensor frames every Herbert URDF must carry (report 3.2, 4.1, 5.1).
 std::vector<std::string> requiredFrames();
+/// Moving joints Herbert's hardware drives or reads (sim/arm_kinematics.hpp names them).
+std::vector<std::string> requiredJoints();
 
 /// Loads and checks a URDF. Throws InputError (file:line: what was expected).
 RobotDescription loadRobot(const std::string& path);

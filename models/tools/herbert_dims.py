@@ -54,8 +54,11 @@ COMPASS_HEIGHT = 24 * INCH
 IR_BOTTOM_COUNT, IR_BOTTOM_HEIGHT = 16, 0.30
 IR_TOP_COUNT, IR_TOP_HEIGHT = 14, 0.95
 
-# Light-striper (4.1): laser and mirror on top, camera lower on the tube and to one side.
+# Light-striper (4.1): laser and mirror on top of the robot, camera lower on the tube and to one
+# side. Both clear the body's top (BASE_HEIGHT) so nothing of the base hides the view; the
+# vertical baseline (0.18 m, chosen) gives the triangulation, the sideways one (0.10 m, chosen)
+# the one-sided shadow of figure 4-7.
 STRIPER_X = 0.14
-LASER_POS = (STRIPER_X, 0.0, 1.20)
-CAMERA_POS = (STRIPER_X, 0.10, 1.02)
+LASER_POS = (STRIPER_X, 0.0, 1.44)
+CAMERA_POS = (STRIPER_X, 0.10, 1.26)
 CAMERA_TILT_DOWN = math.radians(20)

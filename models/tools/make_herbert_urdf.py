@@ -194,10 +194,14 @@ for ring, count, height in (("bottom", d.IR_BOTTOM_COUNT, d.IR_BOTTOM_HEIGHT), (
 frame("compass", "base_link", (0, 0, d.COMPASS_HEIGHT))
 frame("laser_emitter", "base_link", d.LASER_POS)
 # Camera: optical axis +x, tilted 20 degrees down, rolled on its side so that its scan lines
-# (the frame's +z) run from the image bottom to its top (4.1).
-frame("striper_camera", "base_link", d.CAMERA_POS, rpy=(math.pi / 2, d.CAMERA_TILT_DOWN, 0))
+# run from the image bottom to its top along the frame's +z (4.1); successive scan lines step
+# toward the frame's -y (the image's right). The frame carries no roll: the roll is which way
+# the sensor reads out, not a turn of the frame.
+frame("striper_camera", "base_link", d.CAMERA_POS, rpy=(0, d.CAMERA_TILT_DOWN, 0))
 w("</robot>")
 
-path = os.path.join(os.path.dirname(__file__), "..", "herbert.urdf")
+# Usage: make_herbert_urdf.py [OUTPUT] (default models/herbert.urdf); the tests write to a
+# temporary file and compare, so the committed URDF cannot drift from this script.
+path = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "herbert.urdf")
 with open(path, "w") as fh:
     fh.write("\n".join(out) + "\n")

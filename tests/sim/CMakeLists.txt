@@ -9,3 +9,9 @@ herbert_test(sim_tests sim
   trial_test.cpp
   sim_fixtures.cpp)
 target_link_libraries(sim_tests PRIVATE herbert::sim)
+
+# The committed URDF is exactly what its generator writes from herbert_dims.py.
+add_test(NAME HerbertUrdfMatchesItsGenerator
+  COMMAND sh -c "python3 ${PROJECT_SOURCE_DIR}/models/tools/make_herbert_urdf.py $1 && cmp $1 ${PROJECT_SOURCE_DIR}/models/herbert.urdf"
+          sh ${CMAKE_CURRENT_BINARY_DIR}/herbert.generated.urdf)
+set_tests_properties(HerbertUrdfMatchesItsGenerator PROPERTIES LABELS sim)

@@ -1,6 +1,7 @@
 // The URDF-to-btMultiBody builder: structure, masses, frames, loop closure at the start.
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <gtest/gtest.h>
+#include <urdf_model/model.h>
 
 #include <cmath>
 
@@ -45,6 +46,16 @@ TEST(RobotBody, StartsParkedWithClosedLoops) {
   EXPECT_NEAR(tips.x(), g.base_radius_m + 0.13, 1e-6);  // HardwareDef park: 0.13 m beyond the edge
   EXPECT_NEAR(tips.z(), 0.66, 1e-6);
   EXPECT_NEAR(rig.sim->handPitch(), 0.0, 1e-9);
+}
+
+TEST(RobotBody, JointLimitsStopTheArm) {
+  test::Rig rig(test::emptyWorld());
+  body::ActuatorCommands c;
+  c.arm = body::ArmDirection::InUp;  // drives the shoulder up past its 94 degree stop
+  rig.run(c, 30.0);
+  const double upper = test::herbertUrdf().model->getJoint("shoulder")->limits->upper;
+  EXPECT_LT(rig.sim->body().jointPosition("shoulder"), upper + 0.01);  // the limit holds to 0.6 degrees
+  EXPECT_FALSE(rig.sim->health());
 }
 
 TEST(RobotBody, CrossedHandIrsPointInwardAndDown) {
