@@ -92,7 +92,7 @@ body::ArmReadout HerbertHardware::armReadout() const {
 
   r.shoulder_error_rad = shoulder_.error();
   r.elbow_error_rad = elbow_.error();
-  r.finger_force_n = elbow_.effort(last_dt_s_);
+  r.finger_force_n = -jaw_.effort(last_dt_s_);  // the jaws open along +q: squeezing is negative effort
   r.finger_error_m = 2 * jaw_.error();
   return r;
 }

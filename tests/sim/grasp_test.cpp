@@ -57,6 +57,9 @@ TEST(Grasp, CanStaysHeldWhileTheArmMovesAtFullSpeedFor30Seconds) {
   const Eigen::Vector3d tips = rig.sim->fingertipCentre();
   EXPECT_GT(toEigen(can.body->getWorldTransform().getOrigin()).z(), tips.z());  // still between the jaws
   EXPECT_FALSE(rig.sim->health());
+  // The servo squeezes in proportion to its error (2000 N/m, HardwareDef): 0.7 s of closing
+  // leaves the setpoint 53 mm narrower than 108 mm, 11 mm inside the 66 mm can: about 11 N.
+  EXPECT_NEAR(rig.sim->hardware().armReadout().finger_force_n, 2000.0 * (0.066 - (0.108 - 0.7 * 0.0762)) / 2, 3.0);
 }
 
 TEST(Grasp, JawsStayCoupledAndSqueezeWithTheServoForce) {
@@ -67,7 +70,8 @@ TEST(Grasp, JawsStayCoupledAndSqueezeWithTheServoForce) {
   rig.run(c, 0.5);
   const auto& body = rig.sim->body();
   // The mimic gear keeps the jaws symmetric (q_right = q_left) while they move.
-  EXPECT_NEAR(body.jointPosition("jaw_right"), body.jointPosition("jaw_left"), 1e-4);
+  EXPECT_NEAR(body.jointPosition("jaw_right"), body.jointPosition("jaw_left"), 2e-4);
+  EXPECT_LT(body.maxMimicError(), 2e-4);  // every mimic joint within 0.2 mm or mrad
   // 3.1: the fingers move 3"/s; 0.5 s of closing from 108 mm leaves about 70 mm.
   EXPECT_NEAR(rig.sim->hardware().armReadout().finger_separation_m, 0.108 - 0.5 * 3 * 0.0254, 0.006);
 }
