@@ -2,4 +2,6 @@
 # `herbert check` validates robot, world and scenario files.
 file(GLOB herbert_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(herbert ${herbert_cli_sources})
-target_link_libraries(herbert PRIVATE herbert::sim CLI11::CLI11 nlohmann_json::nlohmann_json herbert::warnings)
+# cairo draws `herbert sensor-pictures` (libcairo2-dev).
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+target_link_libraries(herbert PRIVATE herbert::sim herbert::controller CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::CAIRO herbert::warnings)

@@ -1,6 +1,9 @@
 // herbert: the command line of the Herbert simulator.
 //   herbert run SCENARIO [--seed N] [--out DIR]
 //   herbert check FILE...
+//   herbert wiring [--dot]
+//   herbert sense SCENARIO [--seed N] [--at T]
+//   herbert sensor-pictures [--out DIR] [--unit-seed N]
 // Exit status (exit_status.hpp): 0 ran, 2 bad input or usage, 1 internal error. No exception
 // leaves main.
 
@@ -11,6 +14,10 @@
 #include "cli/check_command.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/run_command.hpp"
+#include "cli/striper_command.hpp"
+#include "cli/wiring_command.hpp"
+#include "cli/sense_command.hpp"
+#include "cli/sensor_pictures_command.hpp"
 
 namespace {
 
@@ -24,6 +31,14 @@ int dispatch(int argc, char** argv) {
   addRunCommand(app, run_options)->final_callback([&] { status = runScenario(run_options); });
   CheckOptions check_options;
   addCheckCommand(app, check_options)->final_callback([&] { status = checkFiles(check_options); });
+  WiringOptions wiring_options;
+  addWiringCommand(app, wiring_options)->final_callback([&] { status = printWiring(wiring_options); });
+  SenseOptions sense_options;
+  addSenseCommand(app, sense_options)->final_callback([&] { status = senseScenario(sense_options); });
+  SensorPicturesOptions picture_options;
+  addSensorPicturesCommand(app, picture_options)->final_callback([&] { status = drawSensorPictures(picture_options); });
+  StriperImageOptions striper_options;
+  addStriperImageCommand(app, striper_options)->final_callback([&] { status = striperImage(striper_options); });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

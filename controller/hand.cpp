@@ -1,5 +1,6 @@
 #include "controller/hand.hpp"
 
+#include "controller/sensor_wires.hpp"
 #include "controller/two_wire.hpp"
 
 namespace herbert::controller::hand {
@@ -86,22 +87,13 @@ ModuleDef spread() {
 
 }  // namespace
 
-void addHand(WiringDef& w) {
-  w.levels.push_back({"Grip"});
-  w.levels.push_back({"Cradle"});
-  w.boards.push_back({.name = "grip", .level = "Grip"});
-  w.boards.push_back({.name = "cradle", .level = "Cradle"});
-  for (const char* wire :
-       {"finger_beam", "wrist_switch", "tip_switch", "force_lo", "force_hi", "abs_force_hi"}) {
-    w.sensors.push_back({.wire = wire, .type = ValueType::Bool, .stale_ns = kSensorStale_ns});
-  }
-  w.modules.insert(w.modules.end(), {claw(), grab(), deposit(), excess(), crush(), spread()});
+std::vector<ModuleDef> gripModules() { return {claw(), grab(), deposit()}; }
+std::vector<ModuleDef> cradleModules() { return {excess(), crush(), spread()}; }
+
+void addFingerArbitration(WiringDef& w, const std::vector<std::string>& chain) {
   // Figure 3-6, lowest priority first: each module's stream comes into the side of a suppressor.
-  w.suppressors.push_back({.output = "hand.grab", .inferior = "CLAW.fingers", .dominant = "GRAB.fingers"});
-  w.suppressors.push_back({.output = "hand.deposit", .inferior = "hand.grab", .dominant = "DEPOSIT.fingers"});
-  w.suppressors.push_back(
-      {.output = "hand.excess", .inferior = "hand.deposit", .dominant = "EXCESS.fingers"});
-  w.splits.push_back({.bundle = "hand.excess", .first = "hand.open", .second = "hand.close"});
+  const std::string bundle = addSuppressorChain(w, "hand", "fingers", chain);
+  w.splits.push_back({.bundle = bundle, .first = "hand.open", .second = "hand.close"});
   w.suppressors.push_back({.output = "fingers.open", .inferior = "hand.open", .dominant = "CRUSH.open"});
   w.suppressors.push_back({.output = "fingers.close", .inferior = "hand.close", .dominant = "SPREAD.close"});
   w.drives.push_back({.resource = Resource::Fingers, .wires = {"fingers.open", "fingers.close"}});
@@ -110,7 +102,16 @@ void addHand(WiringDef& w) {
 WiringDef handWiring() {
   WiringDef w;
   w.name = "hand";
-  addHand(w);
+  w.levels = {{"Grip"}, {"Cradle"}};
+  w.boards = {{.name = "grip", .level = "Grip"}, {.name = "cradle", .level = "Cradle"}};
+  for (std::string_view wire : {sensor::kFingerBeam, sensor::kWristSwitch, sensor::kTipSwitch,
+                                sensor::kForceLo, sensor::kForceHi, sensor::kAbsForceHi}) {
+    w.sensors.push_back(sensor::sensorDef(wire));
+  }
+  for (std::vector<ModuleDef> level : {gripModules(), cradleModules()}) {
+    w.modules.insert(w.modules.end(), level.begin(), level.end());
+  }
+  addFingerArbitration(w, {"CLAW", "GRAB", "DEPOSIT", "EXCESS"});
   return w;
 }
 

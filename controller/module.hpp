@@ -8,6 +8,9 @@
 //
 // Declaring a module is one ModuleDef: its name, its board, the wires it reads, the ports it
 // writes (port "p" of module "M" drives the wire "M.p"), and its predicates and transfer function.
+// A module that needs more state than its mode bit declares named timers (TimerDef): further
+// retriggerable monostables (QUENCH's pair, 3.6) or delays ("seen ... for a long time", TWIST);
+// its predicates and transfer function read them as they read wires.
 
 #include <cstdint>
 #include <functional>
@@ -43,12 +46,20 @@ class InputPorts {
   /// A bool wire that is valid and true: the usual form of a sensor predicate.
   bool on(std::string_view wire) const { return get<bool>(wire).value_or(false); }
 
+  /// Whether the module's own timer `name` (TimerDef) is set on this run. Timers are updated in
+  /// declaration order before anything else of the module runs, so a timer's input sees the
+  /// timers declared before it as updated and the later ones as they were. Throws
+  /// std::logic_error for a timer the module does not declare (a programmer error).
+  bool timer(std::string_view name) const;
+
  private:
+  friend class Module;
   const std::optional<Value>& slot(std::string_view wire, ValueType type) const;
 
   std::string_view module_;
   std::span<const std::string> wires_;
   std::vector<std::optional<Value>> values_;
+  std::vector<std::pair<std::string_view, bool>> timers_;  ///< filled by Module::run
 };
 
 /// A module's output port: port `name` of module M drives the wire "M.name".
@@ -89,6 +100,29 @@ enum class Trigger : std::uint8_t {
   /// one event gates the transfer function for a fixed time however long the predicate stays
   /// true ("we use the rising edge of the recognition predicate", TWIST, 3.6).
   RisingEdge,
+  /// Any change of the predicate (false to true or true to false) triggers it: STOP freezes the
+  /// arm on "either a rising or falling (for the deposit phase) edge" of the finger beam (3.4).
+  AnyEdge,
+};
+
+/// What a module's timer is.
+enum class TimerKind : std::uint8_t {
+  /// A retriggerable monostable (figure 2-4): set for the preset time after its input last
+  /// fired (per its Trigger), "it automatically resets itself".
+  Monostable,
+  /// A delay: set once its input has held on every run for the preset time, clear on the first
+  /// run it does not ("waits until it is sure that it has seen an object on one side only", 3.6).
+  Delay,
+};
+
+/// A named timer of a module, beyond its mode memory. Like the mode bit it is the module's own:
+/// nothing outside the module reads it.
+struct TimerDef {
+  std::string name{};
+  TimerKind kind = TimerKind::Monostable;
+  Predicate input{};                 ///< sees the wires and the timers declared before this one
+  TimeNs preset_ns = kSecond_ns;     ///< monostable: pulse length; delay: how long input must hold
+  Trigger trigger = Trigger::Level;  ///< monostable only: which runs of `input` fire it
 };
 
 /// The mode memory of an event-triggered module (figure 2-3, bottom).
@@ -108,6 +142,7 @@ struct ModuleDef {
   std::vector<OutputPortDef> outputs{};  ///< at least one
   Predicate applicable{};                ///< optional
   std::optional<ModeMemoryDef> mode{};   ///< event-triggered modules only
+  std::vector<TimerDef> timers{};        ///< updated first on every run, in order
   /// After its gate closes, the module stays off and ignores its initiation predicate for this
   /// long ("a short refractory period", ENGARDE, 3.5). 0 = none.
   TimeNs refractory_ns = 0;
@@ -122,20 +157,31 @@ class Module {
   /// positive, or a negative refractory period.
   explicit Module(const ModuleDef& def);
 
-  /// Runs the module once at `now_ns` (its board is due): updates the mode memory from the
-  /// predicates, then, if the gate is open, runs the transfer function into `out`.
+  /// Runs the module once at `now_ns` (its board is due): updates its timers, then the mode
+  /// memory from the predicates, then, if the gate is open, runs the transfer function into `out`.
   /// Returns whether the module is active (its gate open). On one run the satisfaction predicate
   /// acts after the initiation predicate, so a satisfied goal wins over a trigger.
   bool run(TimeNs now_ns, const InputPorts& in, OutputPorts& out);
 
-  /// Back to the power-on state: mode bit clear, no refractory period, inactive.
+  /// Back to the power-on state: mode bit and timers clear, no refractory period, inactive.
   void reset();
 
   /// Whether the gate was open on the last run.
   bool active() const { return active_; }
 
  private:
+  /// One TimerDef's state.
+  struct TimerState {
+    std::optional<Monostable> monostable{};  ///< kind Monostable
+    std::optional<TimeNs> held_since_ns{};   ///< kind Delay: since when the input has held
+    bool input_was = false;                  ///< the input on the previous run (edges)
+  };
+
+  /// Whether timer `t` is set at `now_ns`.
+  bool timerSet(std::size_t t, TimeNs now_ns) const;
+
   const ModuleDef* def_;
+  std::vector<TimerState> timers_;  ///< per def_->timers
   std::optional<Monostable> mode_;
   std::optional<Monostable> refractory_;  ///< set while the refractory period runs
   bool initiation_was_ = false;           ///< the initiation predicate on the previous run (edges)

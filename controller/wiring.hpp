@@ -10,6 +10,7 @@
 // of signals", 2.3).
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "controller/module.hpp"
@@ -90,5 +91,13 @@ struct WiringDef {
   std::vector<DriveDef> drives{};
   double max_clock_skew = kMaxClockSkew;  ///< each board's period is nominal * (1 +/- this)
 };
+
+/// Declares the suppressor chain of one actuator resource (figure 3-6), `modules` lowest priority
+/// first: the wire of port `port` of modules[0] is suppressed by that of modules[1] on the wire
+/// "<prefix>.<modules[1] in lower case>", which is suppressed by modules[2]'s on the next, and so
+/// on. Returns the chain's last wire (modules[0]'s port wire if it is alone). Throws
+/// std::invalid_argument for an empty chain.
+std::string addSuppressorChain(WiringDef& wiring, std::string_view prefix, std::string_view port,
+                               const std::vector<std::string>& modules);
 
 }  // namespace herbert::controller

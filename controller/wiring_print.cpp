@@ -68,6 +68,15 @@ std::optional<LevelId> dominantLevel(const CompiledWiring& w, const CompiledNode
   }
 }
 
+std::string triggerName(Trigger trigger) {
+  switch (trigger) {
+    case Trigger::Level: return "level-triggered";
+    case Trigger::RisingEdge: return "edge-triggered";
+    case Trigger::AnyEdge: break;
+  }
+  return "triggered on either edge";
+}
+
 std::string moduleLine(const CompiledWiring& w, std::size_t m) {
   const ModuleDef& def = w.def.modules[m];
   std::vector<std::string> outputs;
@@ -79,9 +88,14 @@ std::string moduleLine(const CompiledWiring& w, std::size_t m) {
       "  " + def.name + " on " + def.board + ": reads " + join(def.inputs) + "; writes " + join(outputs);
   if (def.applicable) line += "; applicability predicate";
   if (def.mode) {
-    line += "; mode memory " + duration(def.mode->monostable_ns) +
-            (def.mode->trigger == Trigger::Level ? " level-triggered" : " edge-triggered") +
+    line += "; mode memory " + duration(def.mode->monostable_ns) + " " + triggerName(def.mode->trigger) +
             (def.mode->satisfaction ? " with satisfaction" : " without satisfaction");
+  }
+  for (const TimerDef& timer : def.timers) {
+    line += "; timer " + timer.name + " " +
+            (timer.kind == TimerKind::Delay
+                 ? "delay " + duration(timer.preset_ns)
+                 : "monostable " + duration(timer.preset_ns) + " " + triggerName(timer.trigger));
   }
   if (def.refractory_ns > 0) line += "; refractory " + duration(def.refractory_ns);
   return line + "\n";

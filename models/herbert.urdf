@@ -324,11 +324,11 @@
   <link name="laser_emitter"/>
   <joint name="laser_emitter_mount" type="fixed">
     <parent link="base_link"/><child link="laser_emitter"/>
-    <origin xyz="0.14 0 1.44" rpy="0 0 0"/>
+    <origin xyz="0.2 0.12 1.44" rpy="0 0 0"/>
   </joint>
   <link name="striper_camera"/>
   <joint name="striper_camera_mount" type="fixed">
     <parent link="base_link"/><child link="striper_camera"/>
-    <origin xyz="0.14 0.1 1.26" rpy="0 0.34906585 0"/>
+    <origin xyz="0.2 0.21 1.26" rpy="0 0.34906585 0"/>
   </joint>
 </robot>

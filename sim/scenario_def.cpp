@@ -4,8 +4,10 @@
 #include <filesystem>
 #include <limits>
 #include <numbers>
+#include <set>
 #include <utility>
 
+#include "sensors/sensor_names.hpp"
 #include "sim/yaml_reader.hpp"
 
 // The schema is documented for users in scenarios/README.md and at the top of scenarios/smoke.yaml;
@@ -208,6 +210,40 @@ std::optional<double> readRate(yaml::Map& map, const std::string& key, yaml::Ran
   return rate_hz;
 }
 
+/// `sensor_faults: {dead: [names], blocked: [names]}`, each name a sensor's URDF frame.
+sensors::SensorFaults readFaults(const yaml::Value& value) {
+  yaml::Map map(value);
+  sensors::SensorFaults faults;
+  const auto readNames = [&](const char* key, std::set<std::string>& into) {
+    auto list = map.optional(key);
+    if (!list) return;
+    for (const auto& item : list->sequence()) {
+      const std::string name = item.string();
+      if (!sensors::isSensorName(name))
+        item.fail("expected a sensor name (a URDF sensor frame: ir_bottom_00..15, ir_top_00..13, hand_ir_left, "
+                  "hand_ir_right, finger_beam, tip_switch_{left,right}_{front,back}, compass), got '" + name + "'");
+      into.insert(name);
+    }
+  };
+  readNames("dead", faults.dead);
+  readNames("blocked", faults.blocked);
+  map.finish();
+  return faults;
+}
+
+/// `sensors: {ir_bottom_range_m, ir_top_range_m, hand_ir_range_m}`, all optional, each > 0.
+SensorRanges readSensorRanges(const yaml::Value& value) {
+  yaml::Map map(value);
+  SensorRanges ranges;
+  // Beyond 10 m no returned-intensity sensor of the report's kind sees anything.
+  const yaml::Range range{std::numeric_limits<double>::min(), 10.0};
+  if (auto v = map.optional("ir_bottom_range_m")) ranges.ir_bottom_m = v->number(range);
+  if (auto v = map.optional("ir_top_range_m")) ranges.ir_top_m = v->number(range);
+  if (auto v = map.optional("hand_ir_range_m")) ranges.hand_ir_m = v->number(range);
+  map.finish();
+  return ranges;
+}
+
 }  // namespace
 
 ScenarioDef loadScenario(const std::string& path) {
@@ -232,6 +268,9 @@ ScenarioDef loadScenario(const std::string& path) {
   if (auto v = map.optional("failure"))
     for (const auto& item : v->sequence()) def.failure.push_back(readFailure(item));
   if (auto v = map.optional("script")) def.script = readScript(*v, def.duration_s);
+  if (auto v = map.optional("unit_seed")) def.unit_seed = v->unsignedInteger();
+  if (auto v = map.optional("sensor_faults")) def.sensor_faults = readFaults(*v);
+  if (auto v = map.optional("sensors")) def.sensor_ranges = readSensorRanges(*v);
   map.finish();
   return def;
 }

@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "sensors/sensor_faults.hpp"
 #include "sim/body_interface.hpp"
 
 namespace herbert::scenario {
@@ -54,6 +55,12 @@ struct CanFallen {
 using SuccessCriterion = std::variant<CanHeld, CanInArea, RobotInArea>;
 using FailureCriterion = std::variant<CanFallen>;
 
+/// Overrides of the sensors' nominal ranges (for the white reference sheet), m; unset = the
+/// report's figures (sensors/ir_ring.hpp, sensors/hand_sensors.hpp).
+struct SensorRanges {
+  std::optional<double> ir_bottom_m, ir_top_m, hand_ir_m;
+};
+
 struct ScenarioDef {
   std::string file;            ///< absolute path it was loaded from
   std::string name;
@@ -68,6 +75,11 @@ struct ScenarioDef {
   std::vector<SuccessCriterion> success;  ///< all must hold; empty = success if it runs to the end
   std::vector<FailureCriterion> failure;  ///< any ends the trial as a failure
   std::vector<ScriptStep> script;         ///< sorted by at_s
+  /// Which robot "unit": its sensors' calibration is drawn from this seed, so trials with
+  /// different trial seeds still share one robot (default 1, the one Herbert).
+  std::uint64_t unit_seed = 1;
+  sensors::SensorFaults sensor_faults;    ///< names checked against sensors/sensor_names.hpp
+  SensorRanges sensor_ranges;
 };
 
 /// Loads and checks a scenario file; the world and robot files it names must exist (the trial

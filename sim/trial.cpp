@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 
+#include "sensors/sensor_set.hpp"
 #include "sim/robot_description.hpp"
 #include "sim/scheduler.hpp"
 #include "sim/simulation.hpp"
@@ -164,6 +166,18 @@ void digest(Digest& d, const TraceFrame& f) {
   for (double v : f.cans) d.add(v);
 }
 
+/// Latches the script's steps that are due by the simulation's time.
+void playScript(const std::vector<ScriptStep>& script, std::size_t& next_step, const Simulation& sim,
+                body::ActuatorCommands& commands) {
+  while (next_step < script.size() && script[next_step].at_s <= sim.time_s() + 0.5 * sim.step_s()) {
+    const auto& s = script[next_step++];
+    if (s.translate) commands.translate = *s.translate;
+    if (s.rotate) commands.rotate = *s.rotate;
+    if (s.arm) commands.arm = *s.arm;
+    if (s.fingers) commands.fingers = *s.fingers;
+  }
+}
+
 std::string at(double t_s) {
   std::ostringstream out;
   out.precision(3);
@@ -186,6 +200,10 @@ TrialResult runTrial(const ScenarioDef& scenario, std::uint64_t seed, TraceSink*
   Scheduler clock(sim.step_s());
   const int recorder = clock.add("recorder", 1.0 / scenario.trace_rate_hz);
   const int judge = clock.add("judge", kJudgePeriod_s);
+  // Sampled every tick they are due, though nothing reads them until the controller drives
+  // the body; they only read the world, so the trace (and its digest) does not depend on them.
+  sensors::SensorSet sensors(sensors::sensorSetFor(scenario), sim, scenario.unit_seed, stream(seed, "sensor_noise"));
+  sensors.schedule(clock);
   if (sink) {
     TraceHeader header;
     header.joint_names = sim.body().movableJoints();
@@ -223,16 +241,33 @@ TrialResult runTrial(const ScenarioDef& scenario, std::uint64_t seed, TraceSink*
                    ? finish(Outcome::Success, "ran its full duration")
                    : finish(Outcome::Timeout, "the duration ran out: " + *unmet + at(sim.time_s()));
     }
-    while (next_step < scenario.script.size() && scenario.script[next_step].at_s <= sim.time_s() + 0.5 * sim.step_s()) {
-      const auto& s = scenario.script[next_step++];
-      if (s.translate) commands.translate = *s.translate;
-      if (s.rotate) commands.rotate = *s.rotate;
-      if (s.arm) commands.arm = *s.arm;
-      if (s.fingers) commands.fingers = *s.fingers;
-    }
+    playScript(scenario.script, next_step, sim, commands);
     sim.step(commands);
     if (auto bad = sim.health()) return finish(Outcome::PhysicsError, *bad + at(sim.time_s()));
+    sensors.update(clock, step + 1, sim);  // the world as the step left it
   }
+}
+
+body::SensorReadings senseAt(const ScenarioDef& scenario, std::uint64_t seed, double at_s) {
+  const world::WorldDef world = world::loadWorld(scenario.world_file);
+  const robot::RobotDescription robot = robot::loadRobot(scenario.robot_file);
+  Rng placements = stream(seed, "placements");
+  const robot::PlanarPose start = drawStart(scenario.start, placements);
+  Simulation sim(world, robot, start, scenario.physics_rate_hz, placements);
+  Scheduler clock(sim.step_s());
+  sensors::SensorSet sensors(sensors::sensorSetFor(scenario), sim, scenario.unit_seed, stream(seed, "sensor_noise"));
+  sensors.schedule(clock);
+  body::ActuatorCommands commands;
+  std::size_t next_step = 0;
+  const auto last_step = static_cast<std::int64_t>(std::llround(at_s / sim.step_s()));
+  for (std::int64_t step = 0; step < last_step; ++step) {
+    playScript(scenario.script, next_step, sim, commands);
+    sim.step(commands);
+    if (auto bad = sim.health()) throw std::runtime_error("the simulation diverged: " + *bad + at(sim.time_s()));
+    sensors.update(clock, step + 1, sim);
+  }
+  sensors.sampleAll(sim);
+  return sensors.readings();
 }
 
 }  // namespace herbert

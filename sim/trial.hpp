@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "sim/body_interface.hpp"
 #include "sim/scenario_def.hpp"
 
 namespace herbert {
@@ -52,5 +53,10 @@ struct TrialResult {
 /// Runs one trial. Bad input files throw InputError before the first step; a diverging
 /// simulation ends as Outcome::PhysicsError, naming the body and the time.
 TrialResult runTrial(const scenario::ScenarioDef& scenario, std::uint64_t seed, TraceSink* sink = nullptr);
+
+/// Runs the scenario's script up to simulated time `at_s` (no end conditions are judged), with
+/// the sensors sampled at their rates as in runTrial, then samples every sensor at `at_s` and
+/// returns the readings. Bad input throws InputError; a diverging simulation std::runtime_error.
+body::SensorReadings senseAt(const scenario::ScenarioDef& scenario, std::uint64_t seed, double at_s);
 
 }  // namespace herbert

@@ -205,11 +205,13 @@ cans:
   - {name: floor_west, on: floor, count: 2, region: {min_m: [1.0, 7.0], max_m: [3.5, 8.5]}}
   - {name: corridor_can, on: floor, region: {min_m: [9.0, 4.4], max_m: [14.0, 5.5]}}
 
-# Iron-rich objects shift the compass (5.1, figure 5-4). Moments are not given: these bend a
-# 19 uT field by tens of degrees within half a metre, as the figure shows.
+# Iron-rich objects shift the compass (5.1, figure 5-4). Moments are not given; these are tuned
+# with the compass (sensors/compass.hpp, tests/sensors/compass_test.cpp): perceived north up to
+# 20 degrees off near the cabinet and the radiator, never more than 45 degrees off anywhere
+# Herbert fits, and within 22.5 degrees between spots 0.25 m apart.
 iron:
   - {name: cabinet_steel, at_m: [4.62, 7.0, 0.66], moment_am2: 20}
-  - {name: radiator_iron, at_m: [6.0, 10.79, 0.3], moment_am2: 30}
+  - {name: radiator_iron, at_m: [6.0, 10.79, 0.3], moment_am2: 6}
   - {name: ceiling_beam, at_m: [7.5, 4.95, 2.7], moment_am2: 50, direction: [1, 0, 0]}
 # "The structural steel and rebars in the concrete" (5.1): a grid of weak dipoles.
 rebar:

@@ -55,10 +55,12 @@ IR_BOTTOM_COUNT, IR_BOTTOM_HEIGHT = 16, 0.30
 IR_TOP_COUNT, IR_TOP_HEIGHT = 14, 0.95
 
 # Light-striper (4.1): laser and mirror on top of the robot, camera lower on the tube and to one
-# side. Both clear the body's top (BASE_HEIGHT) so nothing of the base hides the view; the
-# vertical baseline (0.18 m, chosen) gives the triangulation, the sideways one (0.10 m, chosen)
-# the one-sided shadow of figure 4-7.
+# side, on a short mast at the front edge of the top (chosen). Both clear the body (BASE_HEIGHT,
+# BASE_RADIUS), so nothing of the base hides the view, and sit left of the arm's plane, so the
+# parked arm only crosses the right part of the camera's 60 degrees. The vertical baseline
+# (0.18 m, chosen) gives the triangulation, the sideways one (0.09 m, chosen) the one-sided
+# shadow of figure 4-7. STRIPER_X places the mast of the base mesh.
 STRIPER_X = 0.14
-LASER_POS = (STRIPER_X, 0.0, 1.44)
-CAMERA_POS = (STRIPER_X, 0.10, 1.26)
+LASER_POS = (0.20, 0.12, 1.44)
+CAMERA_POS = (0.20, 0.21, 1.26)
 CAMERA_TILT_DOWN = math.radians(20)

@@ -41,11 +41,14 @@ const BrokenFile kBrokenFiles[] = {
     {"scenario_empty.yaml", 0},
     {"scenario_malformed.yaml", 8},      // yaml-cpp notices the open bracket of line 7 here
     {"scenario_region_swapped.yaml", 6},
+    {"scenario_unknown_sensor.yaml", 9},   // ir_bottom_16: the bottom ring is 00..15
+    {"scenario_negative_range.yaml", 7},
     {"world_unknown_key.yaml", 11},
     {"world_negative_size.yaml", 14},
     {"world_unknown_material.yaml", 7},
     {"world_missing_key.yaml", 2},       // no home: reported at the top-level mapping
     {"world_wrong_type.yaml", 3},        // a word for north_deg
+    {"world_material_no_albedo.yaml", 7},  // the IR sensors need every material's ir_albedo
 };
 
 // Names the case in test output, instead of gtest's dump of its bytes.

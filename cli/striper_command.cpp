@@ -1,0 +1,170 @@
+#include "cli/striper_command.hpp"
+
+#include <algorithm>
+#include <iostream>
+
+#include "cli/exit_status.hpp"
+#include "sim/input_error.hpp"
+#include "sim/robot_description.hpp"
+#include "sim/scenario_def.hpp"
+#include "sim/simulation.hpp"
+#include "sim/world_def.hpp"
+
+namespace herbert::cli {
+namespace {
+
+using vision::kDeflections;
+using vision::kNoReturn;
+using vision::kScanLines;
+using vision::kVerticalStretch;
+
+constexpr int kPanel = 256;  ///< panel side, px: 256 scan lines by 32 deflections x 8
+
+/// The scenario's start, drawn as the trial draws it (sim/trial.cpp).
+robot::PlanarPose drawStart(const scenario::StartPose& s, Rng& placements) {
+  robot::PlanarPose p{s.at_m.x(), s.at_m.y(), s.heading_rad};
+  if (s.region_max_m) {
+    p.x_m = uniform(placements, s.at_m.x(), s.region_max_m->x());
+    p.y_m = uniform(placements, s.at_m.y(), s.region_max_m->y());
+  }
+  if (s.heading_max_rad) p.yaw_rad = uniform(placements, s.heading_rad, *s.heading_max_rad);
+  return p;
+}
+
+/// Grey level of a raw disparity (figure 4-6): no return white, the closer the darker.
+std::uint8_t grey(std::uint8_t disparity) {
+  return disparity == kNoReturn ? 255 : static_cast<std::uint8_t>(230 - disparity * 200 / 254);
+}
+
+render::RgbImage disparityPanel(const vision::DisparityImage& image) {
+  render::RgbImage panel(kPanel, kPanel);
+  for (int y = 0; y < kDeflections * kVerticalStretch; ++y)
+    for (int x = 0; x < kScanLines; ++x) {
+      const std::uint8_t g = grey(image.disparity[static_cast<std::size_t>(y / kVerticalStretch)][static_cast<std::size_t>(x)]);
+      panel.set(x, y, g, g, g);
+    }
+  return panel;
+}
+
+}  // namespace
+
+CLI::App* addStriperImageCommand(CLI::App& app, StriperImageOptions& options) {
+  CLI::App* cmd = app.add_subcommand("striper-image", "Draw one light-striper sweep and the cans the LOVPs find (PNG)");
+  cmd->add_option("SCENARIO", options.scenario_file, "Scenario file (scenarios/*.yaml)")->required();
+  cmd->add_option("--seed", options.seed, "Trial seed (default: the scenario's seed)");
+  cmd->add_option("--at", options.at_s, "Simulated time (s) at which the sweep ends")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", options.out_file, "PNG file to write")->required();
+  cmd->footer("Panels: camera view | disparity (fig 4-6) / binary, tops blue, sides red | chosen can green (figs 4-10, 4-11).");
+  return cmd;
+}
+
+StriperSnapshot striperSnapshot(const std::string& scenario_file, std::optional<std::uint64_t> seed, double at_s) {
+  const scenario::ScenarioDef def = scenario::loadScenario(scenario_file);
+  const world::WorldDef world = world::loadWorld(def.world_file);
+  const robot::RobotDescription robot = robot::loadRobot(def.robot_file);
+  Rng placements = stream(seed.value_or(def.seed), "placements");
+  Simulation sim(world, robot, drawStart(def.start, placements), def.physics_rate_hz, placements);
+  sensors::StriperDef striper_def;
+  striper_def.phase_s = std::max(0.0, at_s - striper_def.sweep_period_s * (kDeflections - 1) / kDeflections);
+  sensors::LightStriper striper(sim, robot, striper_def);
+  vision::LovpChain chain;
+  StriperSnapshot snap;
+  body::ActuatorCommands commands;
+  std::size_t next_step = 0;
+  while (!striper.lastSweep()) {
+    if (sim.time_s() + 0.5 * sim.step_s() >= striper.nextDeflectionTime()) {
+      if (auto report = chain.push(striper.deflect(sim))) snap.report = std::move(*report);
+      continue;
+    }
+    while (next_step < def.script.size() && def.script[next_step].at_s <= sim.time_s() + 0.5 * sim.step_s()) {
+      const scenario::ScriptStep& s = def.script[next_step++];
+      if (s.translate) commands.translate = *s.translate;
+      if (s.rotate) commands.rotate = *s.rotate;
+      if (s.arm) commands.arm = *s.arm;
+      if (s.fingers) commands.fingers = *s.fingers;
+    }
+    sim.step(commands);
+  }
+  snap.sweep = *striper.lastSweep();
+  snap.lines = chain.lastLines();
+  snap.camera_view = striper.cameraView(sim);
+  return snap;
+}
+
+nlohmann::json striperJson(const vision::DisparityImage& image, const vision::CanReport& report) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& row : image.disparity) rows.push_back(std::vector<int>(row.begin(), row.end()));
+  nlohmann::json candidates = nlohmann::json::array();
+  for (const vision::CanCandidate& c : report.candidates)
+    candidates.push_back({{"top_y", c.top_row}, {"bottom_y", c.bottom_row}, {"left_x", c.left_x},
+                          {"right_x", c.right_x}, {"aspect", c.aspect}, {"disparity", c.disparity}});
+  nlohmann::json can = nullptr;
+  if (report.seen) can = {{"x", report.x}, {"y", report.y}, {"disparity", report.disparity}};
+  return {{"sweep", image.sweep}, {"no_return", kNoReturn}, {"disparity", rows}, {"can", can},
+          {"candidates", candidates}, {"chosen", report.chosen}};
+}
+
+render::RgbImage striperPicture(const StriperSnapshot& snap) {
+  render::RgbImage picture(2 * kPanel, 2 * kPanel);
+  // Top left: the camera's view, rows flipped to the picture's top-down order.
+  render::RgbImage view(kPanel, kPanel);
+  const render::Frame& f = snap.camera_view;
+  for (int r = 0; r < std::min(f.height_px, kPanel); ++r)
+    for (int c = 0; c < std::min(f.width_px, kPanel); ++c) {
+      const std::size_t i = f.index(c, r) * 3;
+      view.set(c, kPanel - 1 - r, f.colour_rgb[i], f.colour_rgb[i + 1], f.colour_rgb[i + 2]);
+    }
+  picture.paste(view, 0, 0);
+  const render::RgbImage disparity = disparityPanel(snap.sweep.image);
+  picture.paste(disparity, kPanel, 0);
+  // Bottom left: binary image after thinning, tops and sides (figure 4-10).
+  render::RgbImage marks(kPanel, kPanel);
+  for (int y = 0; y < kPanel; ++y)
+    for (int x = 0; x < kScanLines; ++x) {
+      const vision::LovpLine& line = snap.lines[static_cast<std::size_t>(y / kVerticalStretch)];
+      const auto m = line.marks[static_cast<std::size_t>(x)];
+      if (m & vision::kMarkSide) marks.set(x, y, 200, 20, 20);
+      else if (m & vision::kMarkTop) marks.set(x, y, 30, 60, 200);
+      else if (line.binary[static_cast<std::size_t>(x)]) marks.set(x, y, 170, 170, 170);
+    }
+  picture.paste(marks, 0, kPanel);
+  // Bottom right: the disparity image, the chosen can underlined, other candidates arched over.
+  render::RgbImage chosen = disparity;
+  for (std::size_t k = 0; k < snap.report.candidates.size(); ++k) {
+    const vision::CanCandidate& c = snap.report.candidates[k];
+    if (static_cast<int>(k) == snap.report.chosen) {
+      const int y = (c.bottom_row + 1) * kVerticalStretch;
+      for (int t = 0; t < 3; ++t)
+        for (int x = c.left_x; x <= c.right_x; ++x) chosen.set(x, y + t, 20, 170, 40);
+    } else {
+      const int top = c.top_row * kVerticalStretch - 3;
+      for (int x = c.left_x; x <= c.right_x; ++x) chosen.set(x, top, 230, 120, 0);
+      for (int y = top; y < top + 6; ++y) {
+        chosen.set(c.left_x, y, 230, 120, 0);
+        chosen.set(c.right_x, y, 230, 120, 0);
+      }
+    }
+  }
+  picture.paste(chosen, kPanel, kPanel);
+  return picture;
+}
+
+int striperImage(const StriperImageOptions& options) {
+  StriperSnapshot snap;
+  try {
+    snap = striperSnapshot(options.scenario_file, options.seed, options.at_s);
+  } catch (const InputError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  }
+  render::writePng(striperPicture(snap), options.out_file);
+  std::cout << options.out_file << ": ";
+  if (snap.report.seen)
+    std::cout << "can at (" << snap.report.x << ", " << snap.report.y << ", " << snap.report.disparity << ")";
+  else
+    std::cout << "no can";
+  std::cout << ", " << snap.report.candidates.size() << " candidate(s)\n";
+  return kExitRan;
+}
+
+}  // namespace herbert::cli

@@ -1,0 +1,263 @@
+#include "controller/base_levels.hpp"
+
+#include <cstdlib>
+#include <string>
+
+#include "controller/behavior_inputs.hpp"
+#include "controller/two_wire.hpp"
+
+namespace herbert::controller::base {
+
+namespace {
+
+using body::BaseDrive;
+using namespace behavior;
+namespace s = sensor;
+
+OutputPortDef translatePort() { return {.name = "translate", .type = ValueType::BaseDrive}; }
+OutputPortDef rotatePort() { return {.name = "rotate", .type = ValueType::Rotation}; }
+
+// ---- Swivel (3.6) ---------------------------------------------------------------------------
+
+/// FREEZE and LIMP: "two default behaviors ... which prohibit translation and rotation
+/// respectively ... continuously generate the appropriate 'don't change' messages".
+ModuleDef freeze() {
+  return {.name = "FREEZE",
+          .board = "swivel",
+          .outputs = {translatePort()},
+          .transfer = [](const InputPorts&, OutputPorts& out) { out.send("translate", BaseDrive::Hold); }};
+}
+
+ModuleDef limp() {
+  return {.name = "LIMP",
+          .board = "swivel",
+          .outputs = {rotatePort()},
+          .transfer = [](const InputPorts&, OutputPorts& out) { out.send("rotate", kNoRotation); }};
+}
+
+/// TWIST: "its applicability predicate waits until it is sure that it has seen an object on one
+/// side only" (delays of kTwistWait_ns); "we use the rising edge of the recognition predicate to
+/// set the module's mode memory monostable", whose time (kTwistMaxTurn_ns) bounds the turn. It
+/// drives the base "so that both sensors see the can" (satisfaction: both on): the left IR, which
+/// looks right, alone means the can is to the right, turn right; "if ... the can is lost (seen by
+/// neither sensor) the robot stops".
+ModuleDef twist() {
+  const auto leftOnly = [](const InputPorts& in) { return irLeft(in) && !irRight(in); };
+  const auto rightOnly = [](const InputPorts& in) { return irRight(in) && !irLeft(in); };
+  return {
+      .name = "TWIST",
+      .board = "swivel",
+      .inputs = {std::string(s::kIrLeft), std::string(s::kIrRight)},
+      .outputs = {rotatePort()},
+      .mode = ModeMemoryDef{.initiation =
+                                [](const InputPorts& in) {
+                                  return in.timer("left only") || in.timer("right only");
+                                },
+                            .satisfaction = bothIrs,
+                            .monostable_ns = kTwistMaxTurn_ns,
+                            .trigger = Trigger::RisingEdge},
+      .timers =
+          {{.name = "left only", .kind = TimerKind::Delay, .input = leftOnly, .preset_ns = kTwistWait_ns},
+           {.name = "right only", .kind = TimerKind::Delay, .input = rightOnly, .preset_ns = kTwistWait_ns}},
+      .transfer = [](const InputPorts& in, OutputPorts& out) {
+        if (irLeft(in)) {
+          out.send("rotate", kTurnRight);
+        } else if (irRight(in)) {
+          out.send("rotate", kTurnLeft);
+        } else {
+          out.send("rotate", kNoRotation);
+        }
+      }};
+}
+
+/// QUENCH "watches for the direction of asymmetry to change and ... locks the base in place for
+/// a while": "a pair of monostables [remember] whether either IR has been on recently. If both
+/// IRs have been on recently (not necessarily at the same time) QUENCH steps in", and it "can only
+/// be deactivated by a long interval in which neither IR is active": both monostables expired
+/// (the satisfaction predicate).
+ModuleDef quench() {
+  return {.name = "QUENCH",
+          .board = "swivel",
+          .inputs = {std::string(s::kIrLeft), std::string(s::kIrRight)},
+          .outputs = {rotatePort()},
+          .mode = ModeMemoryDef{
+              .initiation = [](const InputPorts& in) { return in.timer("left") && in.timer("right"); },
+              .satisfaction = [](const InputPorts& in) { return !in.timer("left") && !in.timer("right"); },
+              .monostable_ns = kQuenchMax_ns},
+          .timers = {{.name = "left", .input = irLeft, .preset_ns = kQuenchRecent_ns},
+                     {.name = "right", .input = irRight, .preset_ns = kQuenchRecent_ns}},
+          .transfer = [](const InputPorts&, OutputPorts& out) { out.send("rotate", kNoRotation); }};
+}
+
+// ---- Seek (4.3) -----------------------------------------------------------------------------
+
+std::optional<CanSighting> sighting(const InputPorts& in) {
+  const std::optional<CanSighting> can = in.get<CanSighting>(s::kCanSighting);
+  if (!can || !can->seen) return std::nullopt;
+  return can;
+}
+
+/// ALIGN: "on each scan of the light stripes, ALIGN ... activates the operator whose region
+/// includes the object ... This in turn emits a brief rotation pulse"; "the length of each
+/// ballistic rotation is determined by the ALIGN module's monostable" (kAlignPulse_ns). One
+/// monostable per operator, fired by the arrival of a report in its region.
+ModuleDef align() {
+  const auto in_region = [](RotationWires side) {
+    return [side](const InputPorts& in) {
+      const std::optional<CanSighting> can = sighting(in);
+      const std::optional<RotationWires> turn = can ? alignTable(*can) : std::nullopt;
+      return turn && turn->left == side.left && turn->right == side.right;
+    };
+  };
+  return {
+      .name = "ALIGN",
+      .board = "seek",
+      .inputs = {std::string(s::kCanSighting)},
+      .outputs = {rotatePort()},
+      .applicable = [](const InputPorts& in) { return in.timer("left") || in.timer("right"); },
+      .timers = {{.name = "left",
+                  .input = in_region(kTurnLeft),
+                  .preset_ns = kAlignPulse_ns,
+                  .trigger = Trigger::RisingEdge},
+                 {.name = "right",
+                  .input = in_region(kTurnRight),
+                  .preset_ns = kAlignPulse_ns,
+                  .trigger = Trigger::RisingEdge}},
+      .transfer = [](const InputPorts& in,
+                     OutputPorts& out) { out.send("rotate", in.timer("left") ? kTurnLeft : kTurnRight); }};
+}
+
+/// APPROACH "compares the depth of the selected object against the near and far boundaries of
+/// the workspace ... to determine whether to drive the robot forward or back" (approachTable),
+/// for kApproachPulse_ns after each report that says so.
+ModuleDef approach() {
+  const auto says = [](BaseDrive drive) {
+    return [drive](const InputPorts& in) {
+      const std::optional<CanSighting> can = sighting(in);
+      return can && approachTable(*can) == drive;
+    };
+  };
+  return {.name = "APPROACH",
+          .board = "seek",
+          .inputs = {std::string(s::kCanSighting)},
+          .outputs = {translatePort()},
+          .applicable = [](const InputPorts& in) { return in.timer("advance") || in.timer("retreat"); },
+          .timers = {{.name = "advance",
+                      .input = says(BaseDrive::Increase),
+                      .preset_ns = kApproachPulse_ns,
+                      .trigger = Trigger::RisingEdge},
+                     {.name = "retreat",
+                      .input = says(BaseDrive::Decrease),
+                      .preset_ns = kApproachPulse_ns,
+                      .trigger = Trigger::RisingEdge}},
+          .transfer =
+              [](const InputPorts& in, OutputPorts& out) {
+                out.send("translate", in.timer("advance") ? BaseDrive::Increase : BaseDrive::Decrease);
+              }};
+}
+
+/// STARE: "if a can has been spotted recently (within the last two scans), this module grabs
+/// control of the base's motors to keep it in the same place" (timer "seen"). "If the robot has
+/// continually observed something for long time, STARE gets bored and, for a while, disregards
+/// all objects sighted": a delay on "seen" (kStareBoredAfter_ns) fires a "bored" monostable
+/// (kStareBoredFor_ns) that closes the gate.
+ModuleDef stare() {
+  return {.name = "STARE",
+          .board = "seek",
+          .inputs = {std::string(s::kCanSighting)},
+          .outputs = {translatePort(), rotatePort()},
+          .applicable = [](const InputPorts& in) { return in.timer("seen") && !in.timer("bored"); },
+          .timers = {{.name = "seen",
+                      .input = [](const InputPorts& in) { return sighting(in).has_value(); },
+                      .preset_ns = kStareRecent_ns},
+                     {.name = "staring",
+                      .kind = TimerKind::Delay,
+                      .input = [](const InputPorts& in) { return in.timer("seen"); },
+                      .preset_ns = kStareBoredAfter_ns},
+                     {.name = "bored",
+                      .input = [](const InputPorts& in) { return in.timer("staring"); },
+                      .preset_ns = kStareBoredFor_ns}},
+          .transfer =
+              [](const InputPorts&, OutputPorts& out) {
+                out.send("translate", BaseDrive::Hold);
+                out.send("rotate", kNoRotation);
+              }};
+}
+
+/// TAIL "watches for the hand to be in the parked position with the fingers closed. When this
+/// first occurs [rising edge], TAIL directs the robot to ballistically turn around to face the
+/// opposite direction" (kTailTurn_ns of turning; left, chosen).
+ModuleDef tail() {
+  return {.name = "TAIL",
+          .board = "seek",
+          .inputs = {std::string(s::kHandPosition), std::string(s::kFingerSeparation)},
+          .outputs = {rotatePort()},
+          .mode = ModeMemoryDef{.initiation =
+                                    [](const InputPorts& in) {
+                                      return where(in, &arm_space::Predicates::at_home) && fingersClosed(in);
+                                    },
+                                .monostable_ns = kTailTurn_ns,
+                                .trigger = Trigger::RisingEdge},
+          .transfer = [](const InputPorts&, OutputPorts& out) { out.send("rotate", kTurnLeft); }};
+}
+
+// ---- Lock (4.3) -----------------------------------------------------------------------------
+
+/// TUCK "freezes the arm if the base has advanced or retreated recently" (kTuckRecent_ns after
+/// the base_motion wire last said so).
+ModuleDef tuck() {
+  return {.name = "TUCK",
+          .board = "lock",
+          .inputs = {std::string(s::kBaseMotion)},
+          .outputs = {{.name = "arm", .type = ValueType::ArmDirection}},
+          .mode = ModeMemoryDef{.initiation =
+                                    [](const InputPorts& in) {
+                                      const std::optional<BaseDrive> motion =
+                                          in.get<BaseDrive>(s::kBaseMotion);
+                                      return motion && *motion != BaseDrive::Hold;
+                                    },
+                                .monostable_ns = kTuckRecent_ns},
+          .transfer = [](const InputPorts&, OutputPorts& out) { out.send("arm", body::ArmDirection::Stop); }};
+}
+
+/// POINT "prohibits any movement of the base unless the robot's hand is at its home location".
+ModuleDef point() {
+  return {.name = "POINT",
+          .board = "lock",
+          .inputs = {std::string(s::kHandPosition)},
+          .outputs = {translatePort(), rotatePort()},
+          .applicable =
+              [](const InputPorts& in) {
+                const std::optional<arm_space::Predicates> p = space(in);
+                return p && !p->at_home;
+              },
+          .transfer =
+              [](const InputPorts&, OutputPorts& out) {
+                out.send("translate", BaseDrive::Hold);
+                out.send("rotate", kNoRotation);
+              }};
+}
+
+}  // namespace
+
+std::optional<RotationWires> alignTable(const CanSighting& can) {
+  if (!can.seen) return std::nullopt;
+  if (can.x < kWorkspaceImageX - kAlignDeadZone) return kTurnLeft;
+  if (can.x > kWorkspaceImageX + kAlignDeadZone) return kTurnRight;
+  return std::nullopt;
+}
+
+std::optional<BaseDrive> approachTable(const CanSighting& can) {
+  if (!can.seen || std::abs(can.x - kWorkspaceImageX) > kApproachZone || can.y >= kDeflections)
+    return std::nullopt;
+  const ApproachRow& row = kApproachTable[can.y];
+  if (can.disparity < row.far) return BaseDrive::Increase;
+  if (can.disparity > row.near) return BaseDrive::Decrease;
+  return std::nullopt;
+}
+
+std::vector<ModuleDef> swivelModules() { return {freeze(), limp(), twist(), quench()}; }
+std::vector<ModuleDef> seekModules() { return {stare(), align(), approach(), tail()}; }
+std::vector<ModuleDef> lockModules() { return {tuck(), point()}; }
+
+}  // namespace herbert::controller::base

@@ -1,0 +1,29 @@
+#include "render/gl_context.hpp"
+
+#include <GL/osmesa.h>
+
+#include <array>
+#include <stdexcept>
+
+namespace herbert::render {
+
+struct GlContext::Impl {
+  OSMesaContext context = nullptr;
+  std::array<unsigned char, 4> placeholder{};  ///< the 1 x 1 RGBA buffer OSMesa needs bound
+};
+
+GlContext::GlContext() : impl_(std::make_unique<Impl>()) {
+  // Compatibility profile, 24-bit depth, no stencil or accumulation buffer.
+  impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  if (impl_->context == nullptr) throw std::runtime_error("OSMesa: cannot create a GL context");
+  makeCurrent();
+}
+
+GlContext::~GlContext() { OSMesaDestroyContext(impl_->context); }
+
+void GlContext::makeCurrent() {
+  if (!OSMesaMakeCurrent(impl_->context, impl_->placeholder.data(), GL_UNSIGNED_BYTE, 1, 1))
+    throw std::runtime_error("OSMesa: cannot make the context current");
+}
+
+}  // namespace herbert::render

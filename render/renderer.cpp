@@ -1,0 +1,253 @@
+#include "render/renderer.hpp"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace herbert::render {
+namespace {
+
+constexpr const char* kVertexShader = R"(#version 120
+attribute vec3 a_position;
+attribute vec3 a_normal;
+uniform mat4 u_model;
+uniform mat3 u_normal_matrix;
+uniform mat4 u_clip_from_world;
+varying vec3 v_world;
+varying vec3 v_normal;
+void main() {
+  vec4 world = u_model * vec4(a_position, 1.0);
+  v_world = world.xyz;
+  v_normal = u_normal_matrix * a_normal;
+  gl_Position = u_clip_from_world * world;
+}
+)";
+
+// Attachment 0: world position and object id; 1: normal turned toward the eye; 2: shaded colour.
+constexpr const char* kFragmentShader = R"(#version 120
+varying vec3 v_world;
+varying vec3 v_normal;
+uniform vec3 u_eye;
+uniform float u_object;
+uniform vec3 u_colour;
+uniform vec3 u_ambient;
+uniform vec3 u_to_light;
+void main() {
+  vec3 n = normalize(v_normal);
+  if (dot(n, u_eye - v_world) < 0.0) n = -n;
+  gl_FragData[0] = vec4(v_world, u_object);
+  gl_FragData[1] = vec4(n, 0.0);
+  float lambert = max(dot(n, u_to_light), 0.0);
+  gl_FragData[2] = vec4(u_colour * (u_ambient + (vec3(1.0) - u_ambient) * lambert), 1.0);
+}
+)";
+
+GLuint compile(GLenum kind, const char* source) {
+  const GLuint shader = glCreateShader(kind);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    std::string log(1024, '\0');
+    glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    throw std::runtime_error("render: shader does not compile: " + log);
+  }
+  return shader;
+}
+
+struct GpuMesh {
+  GLuint buffer = 0;
+  GLsizei vertices = 0;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  GLuint program = 0;
+  GLint u_model = -1, u_normal_matrix = -1, u_clip = -1, u_eye = -1, u_object = -1, u_colour = -1,
+        u_ambient = -1, u_to_light = -1;
+  std::vector<GpuMesh> meshes;
+  // The framebuffer, rebuilt when the image size changes.
+  GLuint fbo = 0;
+  GLuint attachments[4] = {0, 0, 0, 0};  ///< position+id, normal, colour, depth
+  int fbo_width = 0, fbo_height = 0;
+
+  void makeFramebuffer(int width, int height);
+  void freeFramebuffer();
+};
+
+void Renderer::Impl::freeFramebuffer() {
+  if (fbo == 0) return;
+  glDeleteFramebuffers(1, &fbo);
+  glDeleteRenderbuffers(4, attachments);
+  fbo = 0;
+}
+
+void Renderer::Impl::makeFramebuffer(int width, int height) {
+  freeFramebuffer();
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glGenRenderbuffers(4, attachments);
+  const GLenum formats[4] = {GL_RGBA32F, GL_RGBA32F, GL_RGBA8, GL_DEPTH_COMPONENT24};
+  for (int i = 0; i < 4; ++i) {
+    glBindRenderbuffer(GL_RENDERBUFFER, attachments[i]);
+    glRenderbufferStorage(GL_RENDERBUFFER, formats[i], width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, i < 3 ? GL_COLOR_ATTACHMENT0 + i : GL_DEPTH_ATTACHMENT,
+                              GL_RENDERBUFFER, attachments[i]);
+  }
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("render: float framebuffer not supported");
+  fbo_width = width;
+  fbo_height = height;
+}
+
+Renderer::Renderer(GlContext& context) : impl_(std::make_unique<Impl>()) {
+  context.makeCurrent();
+  Impl& s = *impl_;
+  s.program = glCreateProgram();
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader), fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  glAttachShader(s.program, vs);
+  glAttachShader(s.program, fs);
+  glBindAttribLocation(s.program, 0, "a_position");
+  glBindAttribLocation(s.program, 1, "a_normal");
+  glLinkProgram(s.program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(s.program, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("render: shaders do not link");
+  s.u_model = glGetUniformLocation(s.program, "u_model");
+  s.u_normal_matrix = glGetUniformLocation(s.program, "u_normal_matrix");
+  s.u_clip = glGetUniformLocation(s.program, "u_clip_from_world");
+  s.u_eye = glGetUniformLocation(s.program, "u_eye");
+  s.u_object = glGetUniformLocation(s.program, "u_object");
+  s.u_colour = glGetUniformLocation(s.program, "u_colour");
+  s.u_ambient = glGetUniformLocation(s.program, "u_ambient");
+  s.u_to_light = glGetUniformLocation(s.program, "u_to_light");
+}
+
+Renderer::~Renderer() {
+  impl_->freeFramebuffer();
+  for (GpuMesh& m : impl_->meshes) glDeleteBuffers(1, &m.buffer);
+  glDeleteProgram(impl_->program);
+}
+
+int Renderer::addMesh(const MeshData& mesh) {
+  std::vector<float> interleaved;
+  interleaved.reserve(mesh.positions.size() * 6);
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    for (int k = 0; k < 3; ++k) interleaved.push_back(mesh.positions[i][k]);
+    for (int k = 0; k < 3; ++k) interleaved.push_back(mesh.normals[i][k]);
+  }
+  GpuMesh gpu;
+  gpu.vertices = static_cast<GLsizei>(mesh.positions.size());
+  glGenBuffers(1, &gpu.buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, gpu.buffer);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)), interleaved.data(),
+               GL_STATIC_DRAW);
+  impl_->meshes.push_back(gpu);
+  return static_cast<int>(impl_->meshes.size()) - 1;
+}
+
+Frame Renderer::render(const Scene& scene, const Camera& camera, const Passes& passes) {
+  Impl& s = *impl_;
+  if (s.fbo == 0 || s.fbo_width != camera.width_px || s.fbo_height != camera.height_px)
+    s.makeFramebuffer(camera.width_px, camera.height_px);
+  glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
+  // A depth-only frame (a shadow map) writes no colour attachment at all: half the raster cost.
+  const bool colour_writes = passes.colour || passes.geometry;
+  const GLenum draw[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+  if (colour_writes) {
+    glDrawBuffers(3, draw);
+  } else {
+    glDrawBuffer(GL_NONE);
+  }
+  glColorMask(colour_writes, colour_writes, colour_writes, colour_writes);
+  glViewport(0, 0, camera.width_px, camera.height_px);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glDisable(GL_DITHER);
+  if (colour_writes) {
+    const float no_object[4] = {0, 0, 0, -1}, zero[4] = {0, 0, 0, 0}, sky[4] = {1, 1, 1, 1};
+    glClearBufferfv(GL_COLOR, 0, no_object);
+    glClearBufferfv(GL_COLOR, 1, zero);
+    glClearBufferfv(GL_COLOR, 2, sky);
+  }
+  glClear(GL_DEPTH_BUFFER_BIT);
+
+  glUseProgram(s.program);
+  const Eigen::Matrix4f clip = camera.clipFromWorld().cast<float>();
+  glUniformMatrix4fv(s.u_clip, 1, GL_FALSE, clip.data());
+  const Eigen::Vector3f eye = camera.pose.translation().cast<float>();
+  glUniform3fv(s.u_eye, 1, eye.data());
+  glUniform3fv(s.u_ambient, 1, scene.ambient_rgb.data());
+  const Eigen::Vector3f to_light = (-scene.light_direction.normalized()).cast<float>();
+  glUniform3fv(s.u_to_light, 1, to_light.data());
+  glEnableVertexAttribArray(0);
+  glEnableVertexAttribArray(1);
+  for (std::size_t i = 0; i < scene.instances.size(); ++i) {
+    const Instance& instance = scene.instances[i];
+    const GpuMesh& mesh = s.meshes.at(static_cast<std::size_t>(instance.mesh));
+    const Eigen::Matrix4f model = instance.pose.matrix().cast<float>();
+    const Eigen::Matrix3f normal_matrix = instance.pose.linear().inverse().transpose().cast<float>();
+    glUniformMatrix4fv(s.u_model, 1, GL_FALSE, model.data());
+    glUniformMatrix3fv(s.u_normal_matrix, 1, GL_FALSE, normal_matrix.data());
+    glUniform1f(s.u_object, static_cast<float>(i));
+    glUniform3fv(s.u_colour, 1, scene.materials.at(static_cast<std::size_t>(instance.material)).colour_rgb.data());
+    glBindBuffer(GL_ARRAY_BUFFER, mesh.buffer);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    glDrawArrays(GL_TRIANGLES, 0, mesh.vertices);
+  }
+  glDisableVertexAttribArray(0);
+  glDisableVertexAttribArray(1);
+
+  Frame frame;
+  frame.width_px = camera.width_px;
+  frame.height_px = camera.height_px;
+  const std::size_t pixels = static_cast<std::size_t>(camera.width_px) * camera.height_px;
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  if (passes.geometry) {
+    std::vector<float> rgba(pixels * 4);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, camera.width_px, camera.height_px, GL_RGBA, GL_FLOAT, rgba.data());
+    frame.position_m.resize(pixels);
+    frame.object.resize(pixels);
+    for (std::size_t p = 0; p < pixels; ++p) {
+      frame.position_m[p] = Eigen::Vector3f(rgba[4 * p], rgba[4 * p + 1], rgba[4 * p + 2]);
+      frame.object[p] = static_cast<std::int32_t>(std::lround(rgba[4 * p + 3]));
+    }
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(0, 0, camera.width_px, camera.height_px, GL_RGBA, GL_FLOAT, rgba.data());
+    frame.normal.resize(pixels);
+    for (std::size_t p = 0; p < pixels; ++p) frame.normal[p] = Eigen::Vector3f(rgba[4 * p], rgba[4 * p + 1], rgba[4 * p + 2]);
+  }
+  if (passes.colour) {
+    frame.colour_rgb.resize(pixels * 3);
+    glReadBuffer(GL_COLOR_ATTACHMENT2);
+    glReadPixels(0, 0, camera.width_px, camera.height_px, GL_RGB, GL_UNSIGNED_BYTE, frame.colour_rgb.data());
+  }
+  if (passes.depth) {
+    frame.depth_m.resize(pixels);
+    glReadPixels(0, 0, camera.width_px, camera.height_px, GL_DEPTH_COMPONENT, GL_FLOAT, frame.depth_m.data());
+    const double n = camera.near_m, f = camera.far_m;
+    for (float& d : frame.depth_m) {
+      // window depth 0..1 back to the forward distance of the eye-space point
+      d = d >= 1.0f ? std::numeric_limits<float>::infinity()
+                    : static_cast<float>(2 * n * f / ((f + n) - (2.0 * d - 1.0) * (f - n)));
+    }
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return frame;
+}
+
+}  // namespace herbert::render

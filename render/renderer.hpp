@@ -1,0 +1,36 @@
+#pragma once
+// Draws a Scene from a Camera into off-screen buffers and reads back what Passes asks for:
+// shaded colour, depth, and per pixel the world position, normal and object id (one raster pass
+// into three colour attachments: two float, one 8-bit). Meshes are uploaded once (VBOs) and
+// drawn by instance. Needs a current GlContext for its whole life.
+
+#include <memory>
+
+#include "render/camera.hpp"
+#include "render/frame.hpp"
+#include "render/gl_context.hpp"
+#include "render/mesh.hpp"
+#include "render/scene.hpp"
+
+namespace herbert::render {
+
+class Renderer {
+ public:
+  /// Compiles the shaders; throws std::runtime_error if GL lacks what they need.
+  explicit Renderer(GlContext& context);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Uploads a mesh; returns the id instances name it by.
+  int addMesh(const MeshData& mesh);
+
+  /// One frame. Same scene and camera give bit-identical buffers.
+  Frame render(const Scene& scene, const Camera& camera, const Passes& passes);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace herbert::render

@@ -1,0 +1,118 @@
+#include "sensors/ir_beam.hpp"
+
+#include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "sim/collision_groups.hpp"
+#include "sim/eigen_bullet.hpp"
+#include "sim/world_build.hpp"
+
+namespace herbert::sensors {
+namespace {
+
+/// Rays around the cone's rim besides its centre ray (chosen: enough that a 2" table leg is
+/// seen across most of the beam, few enough for 30 sensors at the ring rate).
+constexpr int kRimRays = 6;
+/// A rim ray sees its target this much weaker than the centre ray (chosen: the beam's angular
+/// profile, half power at its edge).
+constexpr double kRimWeight = 0.5;
+
+/// The closest hit among the world's own objects only.
+struct WorldOnlyRay : btCollisionWorld::ClosestRayResultCallback {
+  using ClosestRayResultCallback::ClosestRayResultCallback;
+  bool needsCollision(btBroadphaseProxy* proxy) const override {
+    const auto* object = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+    return world::BuiltWorld::materialOf(*object) >= 0 && ClosestRayResultCallback::needsCollision(proxy);
+  }
+};
+
+/// A unit vector perpendicular to `axis`.
+Eigen::Vector3d perpendicular(const Eigen::Vector3d& axis) {
+  const Eigen::Vector3d other = std::abs(axis.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  return axis.cross(other).normalized();
+}
+
+double reflection(const btCollisionWorld& world, const std::vector<world::Material>& materials, const IrBeamDef& def,
+                  const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double& distance_m) {
+  const auto hit = castWorldRay(world, origin, origin + def.max_range_m * direction);
+  if (!hit || hit->material >= static_cast<int>(materials.size())) return 0.0;
+  distance_m = std::max(hit->fraction * def.max_range_m, 1e-3);
+  const double incidence = std::acos(std::clamp(std::abs(hit->normal.dot(direction)), 0.0, 1.0));
+  return returnedIntensity(materials[hit->material], distance_m, incidence, def.specular_lobe_rad);
+}
+
+double glare(const btCollisionWorld& world, const std::vector<world::LightDef>& lights, const IrBeamDef& def,
+             const Eigen::Vector3d& origin, const Eigen::Vector3d& axis) {
+  double sum = 0.0;
+  for (const auto& lamp : lights) {
+    const Eigen::Vector3d to_lamp = lamp.at_m - origin;
+    const double d = to_lamp.norm();
+    if (d < 1e-6 || lamp.ir_fraction <= 0.0) continue;
+    const double off_axis = std::acos(std::clamp(to_lamp.dot(axis) / d, -1.0, 1.0));
+    const double acceptance = std::exp(-std::pow(off_axis / def.lamp_acceptance_rad, 2));
+    if (acceptance < 1e-3) continue;
+    if (castWorldRay(world, origin, lamp.at_m)) continue;  // hidden behind something
+    sum += def.lamp_gain * lamp.intensity * lamp.ir_fraction * acceptance / (d * d);
+  }
+  return sum;
+}
+
+}  // namespace
+
+double returnedIntensity(const world::Material& material, double distance_m, double incidence_rad,
+                         double specular_lobe_rad) {
+  const double s = material.specularity;
+  // Emitter and detector sit together, so the mirror direction is straight back only when the
+  // ray meets the surface square on: the lobe is a function of the incidence angle itself.
+  const double matte = (1.0 - s) * std::cos(incidence_rad);
+  const double specular = s * std::exp(-std::pow(incidence_rad / specular_lobe_rad, 2));
+  return material.ir_albedo * (matte + specular) / distance_m;
+}
+
+std::optional<RayHit> castWorldRay(const btCollisionWorld& world, const Eigen::Vector3d& from,
+                                   const Eigen::Vector3d& to) {
+  const btVector3 a = toBt(from), b = toBt(to);
+  WorldOnlyRay ray(a, b);
+  // The world's objects collide only with the groups of sim/collision_groups.hpp: the ray
+  // looks from the robot's side, at statics and cans.
+  ray.m_collisionFilterGroup = kGroupRobot;
+  ray.m_collisionFilterMask = kGroupStatic | kGroupCan;
+  world.rayTest(a, b, ray);
+  if (!ray.hasHit()) return std::nullopt;
+  RayHit hit;
+  hit.fraction = ray.m_closestHitFraction;
+  hit.normal = toEigen(ray.m_hitNormalWorld).normalized();
+  hit.material = world::BuiltWorld::materialOf(*ray.m_collisionObject);
+  return hit;
+}
+
+IrEcho castIrBeam(const btCollisionWorld& world, const std::vector<world::Material>& materials,
+                  const std::vector<world::LightDef>& lights, const IrBeamDef& def, const Eigen::Vector3d& origin,
+                  const Eigen::Vector3d& axis) {
+  IrEcho echo;
+  double best = 0.0;
+  double distance = 0.0;
+  if (const double centre = reflection(world, materials, def, origin, axis, distance); centre > 0.0) {
+    best = centre;
+    echo.distance_m = distance;
+  }
+  const Eigen::Vector3d u = perpendicular(axis), v = axis.cross(u);
+  for (int k = 0; k < kRimRays; ++k) {
+    const double phi = 2.0 * std::numbers::pi * k / kRimRays;
+    const Eigen::Vector3d dir = (std::cos(def.half_angle_rad) * axis +
+                                 std::sin(def.half_angle_rad) * (std::cos(phi) * u + std::sin(phi) * v))
+                                    .normalized();
+    if (const double rim = kRimWeight * reflection(world, materials, def, origin, dir, distance); rim > best) {
+      best = rim;
+      echo.distance_m = distance;
+    }
+  }
+  echo.reflected = best > 0.0;
+  echo.intensity = best + glare(world, lights, def, origin, axis);
+  return echo;
+}
+
+}  // namespace herbert::sensors

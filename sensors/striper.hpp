@@ -1,0 +1,126 @@
+#pragma once
+// Herbert's laser light-striper (report 4.1, figures 4-2, 4-3, 4-6, 4-7). A HeNe laser's
+// 90-degree sheet, stepped by a mirror through 32 declinations per 1.1 s sweep, is watched by a
+// camera below and beside it, tilted 20 degrees down and rolled so its 256 scan lines run from
+// the image bottom to its top. For each deflection and scan line an 8-bit timer counts pixels
+// from the start of the line to the first narrow bright spot: its disparity (larger = closer).
+//
+// A point of the scene is bright when it lies in the sheet, is seen by the laser (so vertical
+// edges cast the one-sided shadow of figure 4-7), and returns enough light: reflectance at
+// 633 nm less the specular share, the laser's incidence, both distances, and the interference
+// filter that dims the image centre (figure 4-3). Specular surfaces mirroring a lamp give narrow
+// highlights that every deflection sees at the same pixel: the constant-disparity streaks of
+// figure 4-6. Too far, dark, specular and steep surfaces give nothing.
+//
+// How (shared/bullet-notes.md, "OSMesa"): positions, normals and object ids are rendered once
+// from the camera, and a depth map once from the laser, and reused for as long as nothing in the
+// scene has moved; each deflection's stripe is then found by intersecting every scan line's
+// points with that deflection's sheet plane. When anything moves (the robot drives, the arm
+// swings, a can falls) both are rendered again at that deflection's own time.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <numbers>
+#include <optional>
+
+#include "controller/vision/disparity_line.hpp"
+#include "sensors/striper_scene.hpp"
+#include "sim/simulation.hpp"
+
+namespace herbert::sensors {
+
+inline constexpr double kDeg = std::numbers::pi / 180.0;
+
+struct StriperDef {
+  double sweep_period_s = 1.1;             ///< one full sweep (4.1)
+  double phase_s = 0.0;                    ///< simulated time of sweep 0's first deflection
+  double sheet_fan_rad = 90 * kDeg;        ///< width of the laser sheet (4.1)
+  double top_declination_rad = 10 * kDeg; ///< the top deflection, below horizontal (chosen: clears a bench can at 3 m)
+  double sweep_span_rad = 58 * kDeg;       ///< top to bottom deflection: "almost 60 degrees" (4.1)
+  double fov_across_rad = 60 * kDeg;       ///< across the scan lines: "60 degrees wide" (4.1)
+  double fov_along_rad = 75 * kDeg;        ///< along each scan line (4.1)
+  int pixels_per_line = 256;               ///< the 8-bit timer's range (4.1)
+  /// The scan lines are tipped this much (chosen): the narrow isolation band on the side away
+  /// from the shadow (figure 4-7, right).
+  double scan_tilt_rad = 2 * kDeg;
+  /// A matte surface of reference reflectance facing the sensor returns a spot just bright enough
+  /// at this range (chosen: cans return out past 6 ft, the 4.1 coverage; far walls do not).
+  double max_range_m = 3.0;
+  double reference_reflectance = 0.8;      ///< white paper (chosen)
+  /// Surfaces seen more obliquely than this from their normal return nothing (chosen: "a steep
+  /// angle relative to the camera's line of sight", 4.2).
+  double max_view_angle_rad = 80 * kDeg;
+  double laser_wavelength_nm = 632.8;      ///< HeNe (4.1)
+  double filter_centre_nm = 650.0;         ///< Oriel interference filter (4.1)
+  double filter_width_nm = 70.0;           ///< its pass band, full width at half maximum (4.1)
+  double filter_index = 2.0;               ///< effective index: how fast the band shifts off axis (chosen)
+  /// A lamp mirrored by a perfect mirror is this many times the detection threshold (chosen).
+  double lamp_highlight_gain = 20.0;
+  double highlight_shininess = 300.0;      ///< Phong exponent of the specular lobe (chosen)
+  /// The timer's "skinny line" circuit: brighter runs along the scan line longer than this are
+  /// ambient light, not a spot (chosen; 4.1).
+  int narrow_spot_px = 4;
+  /// Re-render when any object, the camera or the laser has moved more than this since the last
+  /// render (chosen: under a pixel at 1 m, 4 mm; a parked arm's servos hunt by less).
+  double motion_tolerance_m = 0.003;
+  double motion_tolerance_rad = 0.003;
+  int shadow_map_width_px = 384;           ///< the laser's depth map (chosen: 9 mm at 2 m)
+  int shadow_map_height_px = 256;
+};
+
+/// One sweep with where each reading came from (tests and pictures).
+struct StriperSweep {
+  vision::DisparityImage image;
+  /// Scene instance (StriperScene::objects) whose spot each reading is; -1 none.
+  std::array<std::array<std::int32_t, vision::kScanLines>, vision::kDeflections> object{};
+  /// Whether the reading is a lamp's highlight rather than the laser.
+  std::array<std::array<bool, vision::kScanLines>, vision::kDeflections> highlight{};
+};
+
+class LightStriper {
+ public:
+  /// Makes its own OSMesa context and mirrors `sim`'s world (built from `robot`). Throws
+  /// std::runtime_error without OpenGL or a readable mesh.
+  LightStriper(const Simulation& sim, const robot::RobotDescription& robot, const StriperDef& def = {});
+  ~LightStriper();
+  LightStriper(const LightStriper&) = delete;
+  LightStriper& operator=(const LightStriper&) = delete;
+
+  const StriperDef& def() const { return def_; }
+  /// Simulated time (s) at which the next deflection is imaged.
+  double nextDeflectionTime() const;
+  /// Images the next deflection from the simulation as it is now (step it to
+  /// nextDeflectionTime() first). The line goes to the vision processors.
+  vision::DisparityLine deflect(const Simulation& sim);
+  /// The last complete sweep, if any.
+  const std::optional<StriperSweep>& lastSweep() const { return last_; }
+  /// Declination (rad below the laser frame's horizontal) of deflection `row`.
+  double declination(int row) const;
+  /// The world point a reading stands for, as the robot is now (figure 4-12, z(A, s)): the
+  /// ray of pixel `disparity` on scan line `x` met with deflection `row`'s sheet. Nothing for
+  /// no return or a ray parallel to the sheet.
+  std::optional<Eigen::Vector3d> triangulate(const Simulation& sim, int row, int x, int disparity) const;
+
+  const StriperScene& scene() const;
+  /// A shaded colour picture from the striper's camera as the simulation is now (the scene's
+  /// composition, figure 4-11); row 0 at the bottom, as render::Frame has it.
+  render::Frame cameraView(const Simulation& sim);
+  /// How many times the camera and laser views have been rendered (for the benchmark).
+  long renders() const { return renders_; }
+
+ private:
+  struct Views;
+  void renderViews(const Simulation& sim);
+  bool sceneMoved() const;
+
+  StriperDef def_;
+  std::unique_ptr<Views> views_;
+  std::uint32_t sweep_ = 0;
+  int row_ = 0;
+  long renders_ = 0;
+  StriperSweep current_;
+  std::optional<StriperSweep> last_;
+};
+
+}  // namespace herbert::sensors

@@ -1,0 +1,77 @@
+// striper_bench: the cost of one light-striper sweep and the simulator's real-time factor with
+// the striper on and off (shared/design.md: speed is measured, not asserted). Not a test.
+//   striper_bench [simulated seconds, default 11]
+// Scenes: Herbert before a can on a bench, standing still (the views are rendered once and
+// reused) and turning in place (every deflection renders again).
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "striper_rig.hpp"
+
+namespace {
+
+using namespace herbert;
+using Clock = std::chrono::steady_clock;
+
+struct Run {
+  double wall_s = 0;
+  double striper_s = 0;      ///< all deflections
+  double scan_only_s = 0;    ///< deflections that reused the last views
+  long scan_only = 0;
+  long sweeps = 0;
+  long renders = 0;
+};
+
+Run run(const world::WorldDef& w, double seconds, bool striper_on, body::BaseDrive rotate) {
+  test::Rig rig(w);
+  std::unique_ptr<sensors::LightStriper> striper;
+  if (striper_on) striper = std::make_unique<sensors::LightStriper>(*rig.sim, test::herbertUrdf());
+  vision::LovpChain chain;
+  body::ActuatorCommands commands;
+  commands.rotate = rotate;
+  Run out;
+  const auto start = Clock::now();
+  while (rig.sim->time_s() < seconds) {
+    if (striper && rig.sim->time_s() + 0.5 * rig.sim->step_s() >= striper->nextDeflectionTime()) {
+      const long renders = striper->renders();
+      const auto t0 = Clock::now();
+      if (chain.push(striper->deflect(*rig.sim))) ++out.sweeps;
+      const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+      out.striper_s += dt;
+      if (striper->renders() == renders) {
+        out.scan_only_s += dt;
+        ++out.scan_only;
+      }
+      continue;
+    }
+    rig.sim->step(commands);
+  }
+  out.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  if (striper) out.renders = striper->renders();
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double seconds = argc > 1 ? std::atof(argv[1]) : 11.0;
+  world::WorldDef w = test::striperWorld();
+  const Eigen::Vector2d at = test::fromCamera(1.0, 0.0);
+  test::addBench(w, "bench", test::fromCamera(1.2, 0.0), 0.0);
+  test::addCanOf(w, "can", {at.x(), at.y(), test::kBenchHeight}, test::kAluminium);
+  test::addBoxOf(w, "wall", {3.0, 0.0, 1.2}, {0.1, 6.0, 2.4}, test::kWhitePaper);
+  for (const auto& [name, rotate] : {std::pair{"still", body::BaseDrive::Hold}, std::pair{"turning", body::BaseDrive::Increase}}) {
+    const Run off = run(w, seconds, false, rotate);
+    const Run on = run(w, seconds, true, rotate);
+    const double per_sweep_ms = 1000 * on.striper_s / static_cast<double>(std::max<long>(on.sweeps, 1));
+    const double rendered = static_cast<double>(vision::kDeflections * on.sweeps - on.scan_only);
+    std::printf("%-8s %5.1f s simulated: striper off %6.1fx real time, on %6.1fx; %.1f ms per sweep; "
+                "%ld of %ld deflections rendered again (%.2f ms each), the rest %.2f ms each\n",
+                name, seconds, seconds / off.wall_s, seconds / on.wall_s, per_sweep_ms, on.renders,
+                vision::kDeflections * on.sweeps, 1000 * (on.striper_s - on.scan_only_s) / std::max(rendered, 1.0),
+                1000 * on.scan_only_s / static_cast<double>(std::max<long>(on.scan_only, 1)));
+  }
+  return 0;
+}
