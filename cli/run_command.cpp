@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli/exit_status.hpp"
+#include "cli/seed_option.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/input_error.hpp"
 #include "sim/robot_description.hpp"
@@ -69,16 +70,7 @@ TimedTrial runTraced(const scenario::ScenarioDef& def, std::uint64_t seed, const
 CLI::App* addRunCommand(CLI::App& app, RunOptions& options) {
   CLI::App* run = app.add_subcommand("run", "Run one scenario; write DIR/trace.csv and DIR/result.json");
   run->add_option("SCENARIO", options.scenario_file, "Scenario file (scenarios/*.yaml)")->required();
-  // CLI11 would wrap "-1" round to 2^64 - 1 and saturate larger numbers; a seed must be exact.
-  const CLI::Validator uint64(
-      [](const std::string& text) {
-        std::uint64_t value = 0;
-        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-        const bool ok = !text.empty() && ec == std::errc() && end == text.data() + text.size();
-        return ok ? std::string() : "expected a whole number from 0 to 2^64 - 1, got '" + text + "'";
-      },
-      "UINT");
-  run->add_option("--seed", options.seed, "Trial seed (default: the scenario's seed)")->check(uint64);
+  addSeedOption(*run, options.seed);
   run->add_option("--out", options.out_dir, "Results directory (default: results/<scenario name>)");
   run->footer(
       "Exit status: 0 the trial ran (whatever its outcome), 2 bad input or usage, 1 internal error "

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/exit_status.hpp"
+#include "cli/seed_option.hpp"
+#include "cli/striper_command.hpp"
 #include "sim/input_error.hpp"
 #include "sim/robot_description.hpp"
 #include "sim/scenario_def.hpp"
@@ -84,15 +86,7 @@ ordered_json toJson(const body::SensorReadings& r) {
 CLI::App* addSenseCommand(CLI::App& app, SenseOptions& options) {
   CLI::App* sense = app.add_subcommand("sense", "Print every sensor reading at a simulated time, as JSON");
   sense->add_option("SCENARIO", options.scenario_file, "Scenario file (scenarios/*.yaml)")->required();
-  const CLI::Validator uint64(
-      [](const std::string& text) {
-        std::uint64_t value = 0;
-        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-        const bool ok = !text.empty() && ec == std::errc() && end == text.data() + text.size();
-        return ok ? std::string() : "expected a whole number from 0 to 2^64 - 1, got '" + text + "'";
-      },
-      "UINT");
-  sense->add_option("--seed", options.seed, "Trial seed (default: the scenario's seed)")->check(uint64);
+  addSeedOption(*sense, options.seed);
   sense->add_option("--at", options.at_s, "Simulated time, s (default 0: the start)")->check(CLI::NonNegativeNumber);
   sense->footer(
       "Runs the scenario's script up to the time asked (no end conditions), then reads every sensor. "
@@ -110,8 +104,13 @@ int senseScenario(const SenseOptions& options) {
       throw InputError(def.file, 0,
                        "--at " + std::to_string(options.at_s) + " s is beyond the scenario's duration_s of " +
                            std::to_string(def.duration_s) + " s");
-    const body::SensorReadings readings = senseAt(def, options.seed.value_or(def.seed), options.at_s);
-    std::cout << toJson(readings).dump(2) << '\n';
+    const std::uint64_t seed = options.seed.value_or(def.seed);
+    nlohmann::json out = toJson(senseAt(def, seed, options.at_s));
+    // The striper sweep ending at the same instant, from a run of its own (the same seed gives
+    // the same world, so both see one trial).
+    const StriperSnapshot snap = striperSnapshot(options.scenario_file, seed, options.at_s);
+    out["striper"] = striperJson(snap.sweep.image, snap.report);
+    std::cout << out.dump(2) << '\n';
   } catch (const InputError& e) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;

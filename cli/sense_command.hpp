@@ -1,7 +1,7 @@
 #pragma once
 // `herbert sense SCENARIO [--seed N] [--at T]`: what Herbert perceives at simulated time T,
 // running the scenario's script up to then, as JSON (keys ir_bottom, ir_top, hand, arm, base,
-// compass) on stdout.
+// compass, and striper: the sweep ending at T and the LOVP chain's report) on stdout.
 
 #include <CLI/CLI.hpp>
 #include <cstdint>

@@ -1,13 +1,16 @@
 #include "cli/striper_command.hpp"
 
+
 #include <algorithm>
 #include <iostream>
 
 #include "cli/exit_status.hpp"
+#include "cli/seed_option.hpp"
 #include "sim/input_error.hpp"
 #include "sim/robot_description.hpp"
 #include "sim/scenario_def.hpp"
 #include "sim/simulation.hpp"
+#include "sim/trial.hpp"
 #include "sim/world_def.hpp"
 
 namespace herbert::cli {
@@ -19,17 +22,6 @@ using vision::kScanLines;
 using vision::kVerticalStretch;
 
 constexpr int kPanel = 256;  ///< panel side, px: 256 scan lines by 32 deflections x 8
-
-/// The scenario's start, drawn as the trial draws it (sim/trial.cpp).
-robot::PlanarPose drawStart(const scenario::StartPose& s, Rng& placements) {
-  robot::PlanarPose p{s.at_m.x(), s.at_m.y(), s.heading_rad};
-  if (s.region_max_m) {
-    p.x_m = uniform(placements, s.at_m.x(), s.region_max_m->x());
-    p.y_m = uniform(placements, s.at_m.y(), s.region_max_m->y());
-  }
-  if (s.heading_max_rad) p.yaw_rad = uniform(placements, s.heading_rad, *s.heading_max_rad);
-  return p;
-}
 
 /// Grey level of a raw disparity (figure 4-6): no return white, the closer the darker.
 std::uint8_t grey(std::uint8_t disparity) {
@@ -51,7 +43,7 @@ render::RgbImage disparityPanel(const vision::DisparityImage& image) {
 CLI::App* addStriperImageCommand(CLI::App& app, StriperImageOptions& options) {
   CLI::App* cmd = app.add_subcommand("striper-image", "Draw one light-striper sweep and the cans the LOVPs find (PNG)");
   cmd->add_option("SCENARIO", options.scenario_file, "Scenario file (scenarios/*.yaml)")->required();
-  cmd->add_option("--seed", options.seed, "Trial seed (default: the scenario's seed)");
+  addSeedOption(*cmd, options.seed);
   cmd->add_option("--at", options.at_s, "Simulated time (s) at which the sweep ends")->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", options.out_file, "PNG file to write")->required();
   cmd->footer("Panels: camera view | disparity (fig 4-6) / binary, tops blue, sides red | chosen can green (figs 4-10, 4-11).");
@@ -76,13 +68,7 @@ StriperSnapshot striperSnapshot(const std::string& scenario_file, std::optional<
       if (auto report = chain.push(striper.deflect(sim))) snap.report = std::move(*report);
       continue;
     }
-    while (next_step < def.script.size() && def.script[next_step].at_s <= sim.time_s() + 0.5 * sim.step_s()) {
-      const scenario::ScriptStep& s = def.script[next_step++];
-      if (s.translate) commands.translate = *s.translate;
-      if (s.rotate) commands.rotate = *s.rotate;
-      if (s.arm) commands.arm = *s.arm;
-      if (s.fingers) commands.fingers = *s.fingers;
-    }
+    playScript(def.script, next_step, sim, commands);
     sim.step(commands);
   }
   snap.sweep = *striper.lastSweep();

@@ -36,16 +36,6 @@ constexpr double kJudgePeriod_s = 0.1;
 /// A can counts as standing while its tilt stays below this.
 constexpr double kUprightTilt_rad = 10.0 * M_PI / 180.0;
 
-robot::PlanarPose drawStart(const StartPose& s, Rng& placements) {
-  robot::PlanarPose p{s.at_m.x(), s.at_m.y(), s.heading_rad};
-  if (s.region_max_m) {
-    p.x_m = uniform(placements, s.at_m.x(), s.region_max_m->x());
-    p.y_m = uniform(placements, s.at_m.y(), s.region_max_m->y());
-  }
-  if (s.heading_max_rad) p.yaw_rad = uniform(placements, s.heading_rad, *s.heading_max_rad);
-  return p;
-}
-
 bool inside(const Eigen::Vector2d& p, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
   return p.x() >= lo.x() && p.y() >= lo.y() && p.x() <= hi.x() && p.y() <= hi.y();
 }
@@ -167,7 +157,26 @@ void digest(Digest& d, const TraceFrame& f) {
 }
 
 /// Latches the script's steps that are due by the simulation's time.
-void playScript(const std::vector<ScriptStep>& script, std::size_t& next_step, const Simulation& sim,
+std::string at(double t_s) {
+  std::ostringstream out;
+  out.precision(3);
+  out << std::fixed << " at t=" << t_s << " s";
+  return out.str();
+}
+
+}  // namespace
+
+robot::PlanarPose drawStart(const scenario::StartPose& s, Rng& placements) {
+  robot::PlanarPose p{s.at_m.x(), s.at_m.y(), s.heading_rad};
+  if (s.region_max_m) {
+    p.x_m = uniform(placements, s.at_m.x(), s.region_max_m->x());
+    p.y_m = uniform(placements, s.at_m.y(), s.region_max_m->y());
+  }
+  if (s.heading_max_rad) p.yaw_rad = uniform(placements, s.heading_rad, *s.heading_max_rad);
+  return p;
+}
+
+void playScript(const std::vector<scenario::ScriptStep>& script, std::size_t& next_step, const Simulation& sim,
                 body::ActuatorCommands& commands) {
   while (next_step < script.size() && script[next_step].at_s <= sim.time_s() + 0.5 * sim.step_s()) {
     const auto& s = script[next_step++];
@@ -177,15 +186,6 @@ void playScript(const std::vector<ScriptStep>& script, std::size_t& next_step, c
     if (s.fingers) commands.fingers = *s.fingers;
   }
 }
-
-std::string at(double t_s) {
-  std::ostringstream out;
-  out.precision(3);
-  out << std::fixed << " at t=" << t_s << " s";
-  return out.str();
-}
-
-}  // namespace
 
 TrialResult runTrial(const ScenarioDef& scenario, std::uint64_t seed, TraceSink* sink) {
   const world::WorldDef world = world::loadWorld(scenario.world_file);

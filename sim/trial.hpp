@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "sim/body_interface.hpp"
+#include "sim/random.hpp"
+#include "sim/robot_body.hpp"
 #include "sim/scenario_def.hpp"
 
 namespace herbert {
@@ -49,6 +51,15 @@ struct TrialResult {
   std::int64_t steps = 0;
   std::string trace_digest;   ///< 16 hex digits: XXH3-64 of every recorded frame, bit for bit
 };
+
+class Simulation;
+
+/// The scenario's start pose: fixed, or drawn from its region with the trial's "placements" stream.
+robot::PlanarPose drawStart(const scenario::StartPose& start, Rng& placements);
+/// Latches every script step that is due at the simulation's current time into `commands`;
+/// `next_step` is the index of the first step not yet played.
+void playScript(const std::vector<scenario::ScriptStep>& script, std::size_t& next_step, const Simulation& sim,
+                body::ActuatorCommands& commands);
 
 /// Runs one trial. Bad input files throw InputError before the first step; a diverging
 /// simulation ends as Outcome::PhysicsError, naming the body and the time.

@@ -17,7 +17,10 @@ TEST(Sense, PrintsEveryReadingAsJson) {
   const auto run = runHerbert({"sense", "scenarios/office.yaml", "--at", "0.5"});
   ASSERT_EQ(run.status, 0) << run.err;
   const auto json = nlohmann::json::parse(run.out);
-  for (const char* key : {"ir_bottom", "ir_top", "hand", "arm", "base", "compass"}) EXPECT_TRUE(json.contains(key)) << key;
+  for (const char* key : {"ir_bottom", "ir_top", "hand", "arm", "base", "compass", "striper"})
+    EXPECT_TRUE(json.contains(key)) << key;
+  EXPECT_EQ(json["striper"]["disparity"].size(), 32u);  // 4.1: 32 deflections of 256 scan lines
+  EXPECT_EQ(json["striper"]["disparity"][0].size(), 256u);
   EXPECT_EQ(json["ir_bottom"]["sensors"].size(), 16u);
   EXPECT_EQ(json["ir_top"]["sensors"].size(), 14u);
   EXPECT_DOUBLE_EQ(json["compass"]["time_s"].get<double>(), 0.5);
