@@ -46,14 +46,6 @@ world::StaticPart box(const std::string& name, const Eigen::Vector3d& size, cons
   return part;
 }
 
-world::Material material(const char* name, double albedo, double specularity) {
-  world::Material m;
-  m.name = name;
-  m.ir_albedo = albedo;
-  m.specularity = specularity;
-  return m;
-}
-
 /// A built bench world that owns everything it needs.
 struct Bench {
   world::WorldDef def;
@@ -132,6 +124,15 @@ double partBottom(const world::StaticPart& part) {
 }
 
 }  // namespace
+
+world::Material material(const char* name, double albedo, double specularity) {
+  world::Material m;
+  m.name = name;
+  m.ir_albedo = albedo;
+  m.specularity = specularity;
+  return m;
+}
+
 
 double angleDifference(double a, double b) {
   double d = std::fmod(a - b, 2 * kPi);

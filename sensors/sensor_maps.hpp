@@ -17,6 +17,9 @@
 
 namespace herbert::sensors {
 
+/// A surface for the IR measurements: near-infrared albedo and specularity (0..1), the rest default.
+world::Material material(const char* name, double albedo, double specularity);
+
 /// The sensor frames of a Herbert standing in its start configuration (arm parked, hand level).
 struct SensorGeometry {
   std::vector<Eigen::Isometry3d> bottom_mounts, top_mounts;  ///< in the base_link frame

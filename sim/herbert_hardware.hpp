@@ -48,7 +48,6 @@ class HerbertHardware {
                   btMultiBodyDynamicsWorld& world);
 
   void command(const body::ActuatorCommands& commands) { commands_ = commands; }
-  const body::ActuatorCommands& latched() const { return commands_; }
   /// Turns the latched commands into motor targets and joint torques for the coming step.
   void beforeStep(double dt_s);
   /// Integrates what the hardware measures over the step just taken.

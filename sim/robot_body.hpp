@@ -43,7 +43,6 @@ class RobotBody {
 
   /// The Bullet link whose inbound joint is this URDF joint; throws std::out_of_range.
   int jointLink(const std::string& joint) const { return joint_links_.at(joint); }
-  bool hasJoint(const std::string& joint) const { return joint_links_.count(joint) > 0; }
   double jointPosition(const std::string& joint) const;
   double jointVelocity(const std::string& joint) const;
   /// Moving URDF joints in multibody link order, depth first (the trace's joint columns).

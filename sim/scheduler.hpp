@@ -21,7 +21,6 @@ class Scheduler {
 
   double step_s() const { return step_s_; }
   double time(std::int64_t step) const { return static_cast<double>(step) * step_s_; }
-  const std::string& name(int task) const { return tasks_[task].name; }
 
  private:
   struct Task {

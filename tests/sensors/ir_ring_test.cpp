@@ -26,13 +26,6 @@ IrRing bottomRing(std::uint64_t unit_seed, const SensorFaults& faults = {}) {
   return IrRing(bottomRingDef(), drawCalibration(bottomRingDef(), calibration), geometry().bottom_mounts, faults);
 }
 
-world::Material wall(const char* name, double albedo, double specularity) {
-  world::Material m;
-  m.name = name;
-  m.ir_albedo = albedo;
-  m.specularity = specularity;
-  return m;
-}
 
 // Figure 5-3: 40 units x 16 sensors measured with the white 8.5x11" sheet. Expected: mean
 // 0.61 m within 15% (the lognormal draw's mean is 0.61 m; its standard error over 640 sensors
@@ -70,8 +63,8 @@ TEST(IrRing, MeasuredRangeIsTheCalibratedRange) {
 TEST(IrRing, BlackWallIsSeenAtMostAt60PercentOfWhite) {
   const IrRing ring = bottomRing(3);
   const Eigen::Vector2d big(2.0, 2.0);
-  const auto white = detectionRanges(ring, wall("white_paper", 0.85, 0.05), big);
-  const auto black = detectionRanges(ring, wall("black_plastic", 0.08, 0.30), big);
+  const auto white = detectionRanges(ring, material("white_paper", 0.85, 0.05), big);
+  const auto black = detectionRanges(ring, material("black_plastic", 0.08, 0.30), big);
   for (int i = 0; i < ring.def().count; ++i) {
     EXPECT_GT(white[i], 0.1) << i;
     EXPECT_LE(black[i], 0.60 * white[i]) << i;
@@ -83,7 +76,7 @@ TEST(IrRing, BlackWallIsSeenAtMostAt60PercentOfWhite) {
 TEST(IrRing, MatteWallAt60DegreesIsSeenAtHalfTheRange) {
   const IrRing ring = bottomRing(5);
   const Eigen::Vector2d big(3.0, 2.0);
-  const world::Material matte = wall("matte_white", 0.85, 0.0);
+  const world::Material matte = material("matte_white", 0.85, 0.0);
   const auto square = detectionRanges(ring, matte, big);
   const auto inclined = detectionRanges(ring, matte, big, 60 * kDeg);
   for (int i = 0; i < ring.def().count; ++i) EXPECT_NEAR(inclined[i] / square[i], 0.5, 0.08) << i;
