@@ -2,6 +2,5 @@
 # `herbert check` validates robot, world and scenario files.
 file(GLOB herbert_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(herbert ${herbert_cli_sources})
-# cairo draws `herbert sensor-pictures` (libcairo2-dev).
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# cairo (found at the top) draws `herbert sensor-pictures` and `herbert plot`.
 target_link_libraries(herbert PRIVATE herbert::sim herbert::controller CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::CAIRO herbert::warnings)

@@ -4,6 +4,7 @@
 //   herbert wiring [--dot]
 //   herbert sense SCENARIO [--seed N] [--at T]
 //   herbert sensor-pictures [--out DIR] [--unit-seed N]
+//   herbert plot SCENARIO RUN_DIR [--out DIR]
 // Exit status (exit_status.hpp): 0 ran, 2 bad input or usage, 1 internal error. No exception
 // leaves main.
 
@@ -13,6 +14,7 @@
 
 #include "cli/check_command.hpp"
 #include "cli/exit_status.hpp"
+#include "cli/plot_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/striper_command.hpp"
 #include "cli/wiring_command.hpp"
@@ -39,6 +41,8 @@ int dispatch(int argc, char** argv) {
   addSensorPicturesCommand(app, picture_options)->final_callback([&] { status = drawSensorPictures(picture_options); });
   StriperImageOptions striper_options;
   addStriperImageCommand(app, striper_options)->final_callback([&] { status = striperImage(striper_options); });
+  PlotOptions plot_options;
+  addPlotCommand(app, plot_options)->final_callback([&] { status = plotRun(plot_options); });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

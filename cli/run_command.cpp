@@ -11,11 +11,13 @@
 #include "cli/exit_status.hpp"
 #include "cli/seed_option.hpp"
 #include "sim/atomic_file.hpp"
+#include "sim/control_csv.hpp"
 #include "sim/input_error.hpp"
 #include "sim/robot_description.hpp"
 #include "sim/scenario_def.hpp"
 #include "sim/trace_csv.hpp"
 #include "sim/trial.hpp"
+#include "sim/video_recorder.hpp"
 #include "sim/world_def.hpp"
 
 namespace herbert::cli {
@@ -53,25 +55,32 @@ struct TimedTrial {
   double wall_time_s = 0.0;
 };
 
-/// Runs the trial; its trace.csv is in place only if this returns.
-TimedTrial runTraced(const scenario::ScenarioDef& def, std::uint64_t seed, const fs::path& trace_path) {
-  CsvTraceSink trace(trace_path.string());
+/// Runs the trial; its trace.csv and control.csv are in place only if this returns.
+TimedTrial runTraced(const scenario::ScenarioDef& def, std::uint64_t seed, const fs::path& out, TrialObserver* observer) {
+  CsvTraceSink trace((out / "trace.csv").string());
+  CsvControlSink control((out / "control.csv").string());
   TimedTrial trial;
   // The only clock read: the simulation itself runs on its own clock.
   const auto started = std::chrono::steady_clock::now();
-  trial.result = runTrial(def, seed, &trace);
+  trial.result = runTrial(def, seed, {.trace = &trace, .control = &control, .observer = observer});
   trial.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   trace.close();
+  control.close();
   return trial;
 }
 
 }  // namespace
 
 CLI::App* addRunCommand(CLI::App& app, RunOptions& options) {
-  CLI::App* run = app.add_subcommand("run", "Run one scenario; write DIR/trace.csv and DIR/result.json");
+  CLI::App* run = app.add_subcommand("run", "Run one scenario; write DIR/trace.csv, DIR/control.csv and DIR/result.json");
   run->add_option("SCENARIO", options.scenario_file, "Scenario file (scenarios/*.yaml)")->required();
   addSeedOption(*run, options.seed);
   run->add_option("--out", options.out_dir, "Results directory (default: results/<scenario name>)");
+  CLI::Option* video =
+      run->add_option("--video", options.video_file, "Also film the trial: H.264 MP4, 640x480, 30 frames per simulated second");
+  run->add_option("--camera", options.camera, "The video's camera (default overhead)")
+      ->check(CLI::IsMember(videoCameraNames()))
+      ->needs(video);
   run->footer(
       "Exit status: 0 the trial ran (whatever its outcome), 2 bad input or usage, 1 internal error "
       "or results not written.");
@@ -90,13 +99,27 @@ int runScenario(const RunOptions& options) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;
   }
+  // The video file is opened before the trial, so a path that cannot be written is bad input.
+  std::unique_ptr<VideoRecorder> video;
+  try {
+    if (!options.video_file.empty()) {
+      fs::create_directories(fs::absolute(options.video_file).parent_path());
+      video = std::make_unique<VideoRecorder>(options.video_file, *videoCameraNamed(options.camera), def.robot_file);
+    }
+  } catch (const fs::filesystem_error& e) {
+    std::cerr << options.video_file << ": cannot be written: " << e.code().message() << '\n';
+    return kExitBadInput;
+  } catch (const render::VideoError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  }
 
   const std::uint64_t seed = options.seed.value_or(def.seed);
   const fs::path out = options.out_dir.empty() ? fs::path("results") / def.name : fs::path(options.out_dir);
   const bool created_out = fs::create_directories(out);
   TimedTrial trial;
   try {
-    trial = runTraced(def, seed, out / "trace.csv");
+    trial = runTraced(def, seed, out, video.get());
   } catch (const InputError& e) {
     // Input only the trial itself could find wrong (say, a mesh that fails when built). The
     // trace's temporary is gone by now, so the directory is empty if this run made it.
@@ -105,6 +128,7 @@ int runScenario(const RunOptions& options) {
     if (created_out) fs::remove(out, ignored);
     return kExitBadInput;
   }
+  if (video) video->finish();
   // result.json goes last: where it exists, the trace beside it is complete.
   writeResult(out / "result.json", trial.result, trial.wall_time_s);
   std::cout << summary(trial.result, trial.wall_time_s, out) << '\n';

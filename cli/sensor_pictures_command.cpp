@@ -3,6 +3,7 @@
 #include <cairo.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -126,19 +127,26 @@ void ringPerimeter(const sensors::SensorGeometry& g, std::uint64_t unit_seed, co
 }
 
 /// Figure 3-5: where a can's centre must be for the left (blue), right (red) or both (purple)
-/// crossed IRs to see it, from above with the hand's travel up; the grab zone between the jaws.
+/// crossed IRs to see it, from above with the hand's travel up, at the figure's three hand
+/// heights; the grab zone between the jaws.
 void crossedIr(const sensors::SensorGeometry& g, const fs::path& out) {
-  constexpr double kStep_m = 0.004, kScale = 900.0;
-  const double heights[] = {0.075, 0.05, 0.025, 0.01};
-  const int panel = static_cast<int>(0.30 * kScale) + 20;
-  Surface s(panel * 4 + 20, panel + 90);
+  // Each panel spans 0.20 m: from just behind the fingertips to past the IRs' reach, and as
+  // wide; the fields lie well inside it.
+  constexpr double kStep_m = 0.0025, kScale = 1350.0, kSpan_m = 0.20, kBehind_m = 0.05;
+  constexpr int kPanels = static_cast<int>(sensors::kFigure3_5Heights_m.size());
+  const int panel = static_cast<int>(kSpan_m * kScale) + 20;
+  Surface s(panel * kPanels + 20, panel + 105);
   cairo_t* cr = *s;
-  for (int k = 0; k < 4; ++k) {
-    const CrossedIrMap map = sensors::crossedIrMap({}, g, heights[k], kStep_m);
+  for (int k = 0; k < kPanels; ++k) {
+    const double height = sensors::kFigure3_5Heights_m[k];
+    const CrossedIrMap map = sensors::crossedIrMap({}, g, height, kStep_m);
     const double ox = 10 + k * panel + 10, oy = 50;
     const auto px = [&](double x, double y) {
-      return std::pair{ox + (0.15 - y) * kScale, oy + (0.25 - x) * kScale};
+      return std::pair{ox + (kSpan_m / 2 - y) * kScale, oy + (kSpan_m - kBehind_m - x) * kScale};
     };
+    cairo_save(cr);
+    cairo_rectangle(cr, ox, oy, kSpan_m * kScale, kSpan_m * kScale);
+    cairo_clip(cr);
     for (int iy = 0; iy < map.ny; ++iy)
       for (int ix = 0; ix < map.nx; ++ix) {
         const bool l = map.leftAt(ix, iy), r = map.rightAt(ix, iy);
@@ -148,6 +156,7 @@ void crossedIr(const sensors::SensorGeometry& g, const fs::path& out) {
         cairo_rectangle(cr, x, y, kStep_m * kScale, kStep_m * kScale);
         cairo_fill(cr);
       }
+    cairo_restore(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_set_line_width(cr, 1);
     const auto [gx, gy] = px(0.04, kGrabZone_m / 2);
@@ -159,17 +168,19 @@ void crossedIr(const sensors::SensorGeometry& g, const fs::path& out) {
       cairo_fill(cr);
     }
     cairo_set_source_rgb(cr, 0.5, 0.5, 0.5);
-    const auto [lx, ly] = px(0.25, 0.0);
+    const auto [lx, ly] = px(kSpan_m - kBehind_m, 0.0);
     cairo_move_to(cr, lx, ly);
-    cairo_line_to(cr, lx, ly + 0.30 * kScale);  // the centreline
+    cairo_line_to(cr, lx, ly + kSpan_m * kScale);  // the centreline
     cairo_stroke(cr);
-    cairo_rectangle(cr, ox, oy, 0.30 * kScale, 0.30 * kScale);
+    cairo_rectangle(cr, ox, oy, kSpan_m * kScale, kSpan_m * kScale);
     cairo_stroke(cr);
-    text(cr, ox, oy - 8, "fingertips " + std::to_string(static_cast<int>(std::lround(heights[k] * 1000))) + " mm above the table");
+    char label[64];
+    std::snprintf(label, sizeof label, "fingertips %.2f\" (%.0f mm) above the table", height / 0.0254, height * 1000);
+    text(cr, ox, oy - 8, label);
   }
-  text(cr, 12, 22, "Crossed-IR detection regions for a can's centre (report figure 3-5): blue left sensor, red right, "
-                   "purple both; box = 1.5\" grab zone; 30 cm square panels, travel up");
-  text(cr, 12, panel + 80, "The side fields cross over the centreline when the hand is low.");
+  text(cr, 12, 22, "Crossed-IR detection regions for a can's centre (report figure 3-5)");
+  text(cr, 12, panel + 72, "Blue: left sensor, red: right, purple: both; box: the 1.5\" grab zone; 20 cm square panels, travel up.");
+  text(cr, 12, panel + 92, "The side fields cross over the centreline below about 1\" (report 3.6) and shrink as the hand rises.");
   s.write(out);
 }
 

@@ -101,11 +101,11 @@ std::optional<CanSighting> sighting(const InputPorts& in) {
 /// includes the object ... This in turn emits a brief rotation pulse"; "the length of each
 /// ballistic rotation is determined by the ALIGN module's monostable" (kAlignPulse_ns). One
 /// monostable per operator, fired by the arrival of a report in its region.
-ModuleDef align() {
-  const auto in_region = [](RotationWires side) {
-    return [side](const InputPorts& in) {
+ModuleDef align(const StriperCalibration& calibration) {
+  const auto in_region = [calibration](RotationWires side) {
+    return [side, calibration](const InputPorts& in) {
       const std::optional<CanSighting> can = sighting(in);
-      const std::optional<RotationWires> turn = can ? alignTable(*can) : std::nullopt;
+      const std::optional<RotationWires> turn = can ? alignTable(*can, calibration) : std::nullopt;
       return turn && turn->left == side.left && turn->right == side.right;
     };
   };
@@ -130,11 +130,11 @@ ModuleDef align() {
 /// APPROACH "compares the depth of the selected object against the near and far boundaries of
 /// the workspace ... to determine whether to drive the robot forward or back" (approachTable),
 /// for kApproachPulse_ns after each report that says so.
-ModuleDef approach() {
-  const auto says = [](BaseDrive drive) {
-    return [drive](const InputPorts& in) {
+ModuleDef approach(const StriperCalibration& calibration) {
+  const auto says = [calibration](BaseDrive drive) {
+    return [drive, calibration](const InputPorts& in) {
       const std::optional<CanSighting> can = sighting(in);
-      return can && approachTable(*can) == drive;
+      return can && approachTable(*can, calibration) == drive;
     };
   };
   return {.name = "APPROACH",
@@ -240,24 +240,26 @@ ModuleDef point() {
 
 }  // namespace
 
-std::optional<RotationWires> alignTable(const CanSighting& can) {
+std::optional<RotationWires> alignTable(const CanSighting& can, const StriperCalibration& calibration) {
   if (!can.seen) return std::nullopt;
-  if (can.x < kWorkspaceImageX - kAlignDeadZone) return kTurnLeft;
-  if (can.x > kWorkspaceImageX + kAlignDeadZone) return kTurnRight;
+  if (can.x < calibration.workspace_x - kAlignDeadZone) return kTurnLeft;
+  if (can.x > calibration.workspace_x + kAlignDeadZone) return kTurnRight;
   return std::nullopt;
 }
 
-std::optional<BaseDrive> approachTable(const CanSighting& can) {
-  if (!can.seen || std::abs(can.x - kWorkspaceImageX) > kApproachZone || can.y >= kDeflections)
+std::optional<BaseDrive> approachTable(const CanSighting& can, const StriperCalibration& calibration) {
+  if (!can.seen || std::abs(can.x - calibration.workspace_x) > kApproachZone || can.y >= vision::kDeflections)
     return std::nullopt;
-  const ApproachRow& row = kApproachTable[can.y];
+  const ApproachRow& row = calibration.approach[can.y];
   if (can.disparity < row.far) return BaseDrive::Increase;
   if (can.disparity > row.near) return BaseDrive::Decrease;
   return std::nullopt;
 }
 
 std::vector<ModuleDef> swivelModules() { return {freeze(), limp(), twist(), quench()}; }
-std::vector<ModuleDef> seekModules() { return {stare(), align(), approach(), tail()}; }
+std::vector<ModuleDef> seekModules(const StriperCalibration& calibration) {
+  return {stare(), align(calibration), approach(calibration), tail()};
+}
 std::vector<ModuleDef> lockModules() { return {tuck(), point()}; }
 
 }  // namespace herbert::controller::base

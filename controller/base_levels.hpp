@@ -17,25 +17,26 @@
 #include <vector>
 
 #include "controller/module.hpp"
+#include "controller/striper_calibration.hpp"
 #include "controller/value.hpp"
 
 namespace herbert::controller::base {
 
 /// ALIGN's space table (4.3, figure 4-14): a can left of the workspace's slice of the image
 /// turns the robot left, right of it right; inside the slice, or no can, nothing.
-std::optional<RotationWires> alignTable(const CanSighting& can);
+std::optional<RotationWires> alignTable(const CanSighting& can, const StriperCalibration& calibration);
 
 /// APPROACH's space table (4.3): only for a can within kApproachZone lines of the workspace, its
-/// raw disparity against its row's window (behavior::kApproachTable): below the far boundary's
+/// raw disparity against its row's window (StriperCalibration::approach): below the far boundary's
 /// disparity (farther than the workspace) advance, Increase; above the near one's (nearer) retreat,
 /// Decrease; in between, nothing. The report prints the rule as "if zA(s) < nearA then advance; if
 /// zA(s) > farA then retreat", which, with z a depth, would drive the robot into near cans; the
 /// sense of the surrounding text (bring the robot "within grasping distance") is kept instead.
-std::optional<body::BaseDrive> approachTable(const CanSighting& can);
+std::optional<body::BaseDrive> approachTable(const CanSighting& can, const StriperCalibration& calibration);
 
 /// Each level's modules, lowest priority first, on boards "swivel", "seek", "lock".
 std::vector<ModuleDef> swivelModules();
-std::vector<ModuleDef> seekModules();
+std::vector<ModuleDef> seekModules(const StriperCalibration& calibration);
 std::vector<ModuleDef> lockModules();
 
 }  // namespace herbert::controller::base

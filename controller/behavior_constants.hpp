@@ -105,32 +105,15 @@ inline constexpr TimeNs kTuckRecent_ns = milliseconds(3000);
 /// below this separation. Chosen 80 mm: between a can's 66 mm and the 108 mm full opening.
 inline constexpr double kFingersClosed_m = 0.080;
 
-/// The scan line on which the arm's workspace is centred in the image (chosen: the middle of
-/// the 256 lines; to be calibrated against the striper as 4.3's "vertical post" was).
-inline constexpr int kWorkspaceImageX = 128;
 /// ALIGN ignores "a small vertical slice centered on the arm's workspace": chosen +/-8 lines.
 inline constexpr int kAlignDeadZone = 8;
-/// APPROACH "only responds to cans in a small area around the workspace": chosen +/-16 lines.
-inline constexpr int kApproachZone = 16;
-/// The number of laser deflections, rows of APPROACH's space table (4.1).
-inline constexpr int kDeflections = 32;
-
-/// APPROACH's per-row window comparator (4.3): the raw disparities of "a plane at the near and
-/// far boundaries of the workspace" on each deflection. Chosen placeholders, rising a little
-/// with the deflection, until they are measured on the simulated striper.
-struct ApproachRow {
-  std::uint8_t far = 0;   ///< below this disparity the can is beyond the workspace: advance
-  std::uint8_t near = 0;  ///< above this disparity it is nearer than the workspace: retreat
-};
-constexpr std::array<ApproachRow, kDeflections> approachTable() {
-  std::array<ApproachRow, kDeflections> table{};
-  for (int y = 0; y < kDeflections; ++y) {
-    table[static_cast<std::size_t>(y)] = {.far = static_cast<std::uint8_t>(96 + 2 * y),
-                                          .near = static_cast<std::uint8_t>(160 + 2 * y)};
-  }
-  return table;
-}
-inline constexpr std::array<ApproachRow, kDeflections> kApproachTable = approachTable();
+/// APPROACH "only responds to cans in a small area around the workspace": chosen +/-32 lines
+/// (about 9 degrees). The striper's camera sits 0.21 m left of the arm's plane, so a can in that
+/// plane 10 cm beyond the workspace shows 27 lines left of the workspace's scan line; a narrower
+/// zone would leave APPROACH blind to every can that ALIGN has not yet pushed to the right.
+inline constexpr int kApproachZone = 32;
+// Where the workspace lies in the image (ALIGN's slice, APPROACH's windows) is measured on the
+// robot's own striper: controller/striper_calibration.hpp.
 
 // ---- Stall, Thigmo (5.2) --------------------------------------------------------------------
 

@@ -20,7 +20,7 @@ struct Level {
 
 /// The 13 levels, in the report's order; each level has one board, named as the level in lower
 /// case, which its modules name (a module on another board fails compile()).
-std::vector<Level> levels() {
+std::vector<Level> levels(const StriperCalibration& striper) {
   return {{"Grip", hand::gripModules()},
           {"Cradle", hand::cradleModules()},
           {"Local", arm::localModules()},
@@ -28,7 +28,7 @@ std::vector<Level> levels() {
           {"Park", arm::parkModules()},
           {"Path", arm::pathModules()},
           {"Swivel", base::swivelModules()},
-          {"Seek", base::seekModules()},
+          {"Seek", base::seekModules(striper)},
           {"Lock", base::lockModules()},
           {"Stall", navigation::stallModules()},
           {"Avoid", navigation::avoidModules()},
@@ -83,10 +83,10 @@ std::vector<PriorityChain> herbertChains() {
   };
 }
 
-WiringDef herbertWiring() {
+WiringDef herbertWiring(const StriperCalibration& striper) {
   WiringDef w;
   w.name = "herbert";
-  for (Level& level : levels()) {
+  for (Level& level : levels(striper)) {
     const std::string board = lower(level.name);
     w.levels.push_back({level.name});
     w.boards.push_back({.name = board, .level = level.name});

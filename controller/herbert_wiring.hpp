@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/striper_calibration.hpp"
 #include "controller/wiring.hpp"
 
 namespace herbert::controller {
@@ -22,7 +23,8 @@ struct PriorityChain {
 /// The four chains (fingers, arm, translate, rotate), as herbertWiring() declares them.
 std::vector<PriorityChain> herbertChains();
 
-/// The whole colony, named "herbert".
-WiringDef herbertWiring();
+/// The whole colony, named "herbert", with ALIGN's and APPROACH's space tables from `striper`
+/// (default: the one measured on models/herbert.urdf).
+WiringDef herbertWiring(const StriperCalibration& striper = herbertStriperCalibration());
 
 }  // namespace herbert::controller

@@ -8,4 +8,5 @@ file(GLOB herbert_render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_library(herbert_render STATIC ${herbert_render_sources})
 add_library(herbert::render ALIAS herbert_render)
 target_include_directories(herbert_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(herbert_render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PkgConfig::PNG assimp::assimp herbert::warnings)
+target_link_libraries(herbert_render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PkgConfig::PNG assimp::assimp herbert::warnings
+  PkgConfig::AVFORMAT PkgConfig::AVCODEC PkgConfig::SWSCALE PkgConfig::AVUTIL)

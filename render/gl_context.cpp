@@ -26,4 +26,18 @@ void GlContext::makeCurrent() {
     throw std::runtime_error("OSMesa: cannot make the context current");
 }
 
+KeepCurrentContext::KeepCurrentContext() : context_(OSMesaGetCurrentContext()) {
+  GLint width = 0, height = 0, format = 0;
+  if (context_ && OSMesaGetColorBuffer(static_cast<OSMesaContext>(context_), &width, &height, &format, &buffer_)) {
+    width_ = width;
+    height_ = height;
+  }
+}
+
+KeepCurrentContext::~KeepCurrentContext() {
+  // Every GlContext binds an RGBA byte buffer; null for both releases the thread's context.
+  if (context_) OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), buffer_, GL_UNSIGNED_BYTE, width_, height_);
+  else OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+}
+
 }  // namespace herbert::render

@@ -23,4 +23,21 @@ class GlContext {
   std::unique_ptr<Impl> impl_;
 };
 
+/// Notes which context is current on this thread (none included) and makes it current again
+/// when it goes, so that one renderer can borrow the thread without disturbing another's: the
+/// video recorder renders beside the light-striper, whose renderer keeps using (and at the end
+/// frees its buffers in) whatever context is current.
+class KeepCurrentContext {
+ public:
+  KeepCurrentContext();
+  ~KeepCurrentContext();
+  KeepCurrentContext(const KeepCurrentContext&) = delete;
+  KeepCurrentContext& operator=(const KeepCurrentContext&) = delete;
+
+ private:
+  void* context_ = nullptr;  ///< the OSMesa context, null for none
+  void* buffer_ = nullptr;   ///< its bound colour buffer
+  int width_ = 0, height_ = 0;
+};
+
 }  // namespace herbert::render

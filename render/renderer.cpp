@@ -29,7 +29,9 @@ void main() {
 }
 )";
 
-// Attachment 0: world position and object id; 1: normal turned toward the eye; 2: shaded colour.
+// Attachment 0: normal turned toward the eye and object id; 1: shaded colour. World positions
+// come from the depth buffer and the pixel's ray: on llvmpipe each float target costs raster
+// time and read-back, so there is one.
 constexpr const char* kFragmentShader = R"(#version 120
 varying vec3 v_world;
 varying vec3 v_normal;
@@ -41,10 +43,9 @@ uniform vec3 u_to_light;
 void main() {
   vec3 n = normalize(v_normal);
   if (dot(n, u_eye - v_world) < 0.0) n = -n;
-  gl_FragData[0] = vec4(v_world, u_object);
-  gl_FragData[1] = vec4(n, 0.0);
+  gl_FragData[0] = vec4(n, u_object);
   float lambert = max(dot(n, u_to_light), 0.0);
-  gl_FragData[2] = vec4(u_colour * (u_ambient + (vec3(1.0) - u_ambient) * lambert), 1.0);
+  gl_FragData[1] = vec4(u_colour * (u_ambient + (vec3(1.0) - u_ambient) * lambert), 1.0);
 }
 )";
 
@@ -74,38 +75,42 @@ struct Renderer::Impl {
   GLint u_model = -1, u_normal_matrix = -1, u_clip = -1, u_eye = -1, u_object = -1, u_colour = -1,
         u_ambient = -1, u_to_light = -1;
   std::vector<GpuMesh> meshes;
-  // The framebuffer, rebuilt when the image size changes.
-  GLuint fbo = 0;
-  GLuint attachments[4] = {0, 0, 0, 0};  ///< position+id, normal, colour, depth
-  int fbo_width = 0, fbo_height = 0;
+  /// One framebuffer per image size asked for (a sensor alternating two views would otherwise
+  /// reallocate at every frame).
+  struct Framebuffer {
+    GLuint fbo = 0;
+    GLuint attachments[3] = {0, 0, 0};  ///< normal+id, colour, depth
+    int width = 0, height = 0;
+  };
+  std::vector<Framebuffer> framebuffers;
+  std::vector<float> rgba;  ///< read-back scratch, kept between frames
 
-  void makeFramebuffer(int width, int height);
-  void freeFramebuffer();
+  const Framebuffer& framebuffer(int width, int height);
 };
 
-void Renderer::Impl::freeFramebuffer() {
-  if (fbo == 0) return;
-  glDeleteFramebuffers(1, &fbo);
-  glDeleteRenderbuffers(4, attachments);
-  fbo = 0;
-}
-
-void Renderer::Impl::makeFramebuffer(int width, int height) {
-  freeFramebuffer();
-  glGenFramebuffers(1, &fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  glGenRenderbuffers(4, attachments);
-  const GLenum formats[4] = {GL_RGBA32F, GL_RGBA32F, GL_RGBA8, GL_DEPTH_COMPONENT24};
-  for (int i = 0; i < 4; ++i) {
-    glBindRenderbuffer(GL_RENDERBUFFER, attachments[i]);
+const Renderer::Impl::Framebuffer& Renderer::Impl::framebuffer(int width, int height) {
+  for (const Framebuffer& f : framebuffers)
+    if (f.width == width && f.height == height) return f;
+  Framebuffer f;
+  glGenFramebuffers(1, &f.fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, f.fbo);
+  glGenRenderbuffers(3, f.attachments);
+  const GLenum formats[3] = {GL_RGBA32F, GL_RGBA8, GL_DEPTH_COMPONENT24};
+  for (int i = 0; i < 3; ++i) {
+    glBindRenderbuffer(GL_RENDERBUFFER, f.attachments[i]);
     glRenderbufferStorage(GL_RENDERBUFFER, formats[i], width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, i < 3 ? GL_COLOR_ATTACHMENT0 + i : GL_DEPTH_ATTACHMENT,
-                              GL_RENDERBUFFER, attachments[i]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, i < 2 ? GL_COLOR_ATTACHMENT0 + i : GL_DEPTH_ATTACHMENT,
+                              GL_RENDERBUFFER, f.attachments[i]);
   }
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    glDeleteFramebuffers(1, &f.fbo);
+    glDeleteRenderbuffers(3, f.attachments);
     throw std::runtime_error("render: float framebuffer not supported");
-  fbo_width = width;
-  fbo_height = height;
+  }
+  f.width = width;
+  f.height = height;
+  framebuffers.push_back(f);
+  return framebuffers.back();
 }
 
 Renderer::Renderer(GlContext& context) : impl_(std::make_unique<Impl>()) {
@@ -134,7 +139,10 @@ Renderer::Renderer(GlContext& context) : impl_(std::make_unique<Impl>()) {
 }
 
 Renderer::~Renderer() {
-  impl_->freeFramebuffer();
+  for (Impl::Framebuffer& f : impl_->framebuffers) {
+    glDeleteFramebuffers(1, &f.fbo);
+    glDeleteRenderbuffers(3, f.attachments);
+  }
   for (GpuMesh& m : impl_->meshes) glDeleteBuffers(1, &m.buffer);
   glDeleteProgram(impl_->program);
 }
@@ -157,30 +165,28 @@ int Renderer::addMesh(const MeshData& mesh) {
 }
 
 Frame Renderer::render(const Scene& scene, const Camera& camera, const Passes& passes) {
+  Frame frame;
+  render(scene, camera, passes, frame);
+  return frame;
+}
+
+void Renderer::render(const Scene& scene, const Camera& camera, const Passes& passes, Frame& frame) {
   Impl& s = *impl_;
-  if (s.fbo == 0 || s.fbo_width != camera.width_px || s.fbo_height != camera.height_px)
-    s.makeFramebuffer(camera.width_px, camera.height_px);
-  glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
-  // A depth-only frame (a shadow map) writes no colour attachment at all: half the raster cost.
+  glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer(camera.width_px, camera.height_px).fbo);
+  // Only the targets asked for are written: a depth-only frame (a shadow map) writes none.
+  const GLenum draw[2] = {passes.geometry ? GLenum{GL_COLOR_ATTACHMENT0} : GLenum{GL_NONE},
+                          passes.colour ? GLenum{GL_COLOR_ATTACHMENT1} : GLenum{GL_NONE}};
+  glDrawBuffers(2, draw);
   const bool colour_writes = passes.colour || passes.geometry;
-  const GLenum draw[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-  if (colour_writes) {
-    glDrawBuffers(3, draw);
-  } else {
-    glDrawBuffer(GL_NONE);
-  }
   glColorMask(colour_writes, colour_writes, colour_writes, colour_writes);
   glViewport(0, 0, camera.width_px, camera.height_px);
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
   glDisable(GL_DITHER);
-  if (colour_writes) {
-    const float no_object[4] = {0, 0, 0, -1}, zero[4] = {0, 0, 0, 0}, sky[4] = {1, 1, 1, 1};
-    glClearBufferfv(GL_COLOR, 0, no_object);
-    glClearBufferfv(GL_COLOR, 1, zero);
-    glClearBufferfv(GL_COLOR, 2, sky);
-  }
+  const float no_object[4] = {0, 0, 0, -1}, sky[4] = {1, 1, 1, 1};
+  if (passes.geometry) glClearBufferfv(GL_COLOR, 0, no_object);
+  if (passes.colour) glClearBufferfv(GL_COLOR, 1, sky);
   glClear(GL_DEPTH_BUFFER_BIT);
 
   glUseProgram(s.program);
@@ -211,43 +217,58 @@ Frame Renderer::render(const Scene& scene, const Camera& camera, const Passes& p
   glDisableVertexAttribArray(0);
   glDisableVertexAttribArray(1);
 
-  Frame frame;
   frame.width_px = camera.width_px;
   frame.height_px = camera.height_px;
   const std::size_t pixels = static_cast<std::size_t>(camera.width_px) * camera.height_px;
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  if (passes.geometry) {
-    std::vector<float> rgba(pixels * 4);
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(0, 0, camera.width_px, camera.height_px, GL_RGBA, GL_FLOAT, rgba.data());
-    frame.position_m.resize(pixels);
-    frame.object.resize(pixels);
-    for (std::size_t p = 0; p < pixels; ++p) {
-      frame.position_m[p] = Eigen::Vector3f(rgba[4 * p], rgba[4 * p + 1], rgba[4 * p + 2]);
-      frame.object[p] = static_cast<std::int32_t>(std::lround(rgba[4 * p + 3]));
-    }
-    glReadBuffer(GL_COLOR_ATTACHMENT1);
-    glReadPixels(0, 0, camera.width_px, camera.height_px, GL_RGBA, GL_FLOAT, rgba.data());
-    frame.normal.resize(pixels);
-    for (std::size_t p = 0; p < pixels; ++p) frame.normal[p] = Eigen::Vector3f(rgba[4 * p], rgba[4 * p + 1], rgba[4 * p + 2]);
-  }
-  if (passes.colour) {
-    frame.colour_rgb.resize(pixels * 3);
-    glReadBuffer(GL_COLOR_ATTACHMENT2);
-    glReadPixels(0, 0, camera.width_px, camera.height_px, GL_RGB, GL_UNSIGNED_BYTE, frame.colour_rgb.data());
-  }
-  if (passes.depth) {
+  std::vector<float>& rgba = s.rgba;
+  const double n = camera.near_m, f = camera.far_m;
+  if (passes.depth || passes.geometry) {
     frame.depth_m.resize(pixels);
     glReadPixels(0, 0, camera.width_px, camera.height_px, GL_DEPTH_COMPONENT, GL_FLOAT, frame.depth_m.data());
-    const double n = camera.near_m, f = camera.far_m;
     for (float& d : frame.depth_m) {
       // window depth 0..1 back to the forward distance of the eye-space point
       d = d >= 1.0f ? std::numeric_limits<float>::infinity()
                     : static_cast<float>(2 * n * f / ((f + n) - (2.0 * d - 1.0) * (f - n)));
     }
   }
+  if (passes.geometry) {
+    rgba.resize(pixels * 4);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, camera.width_px, camera.height_px, GL_RGBA, GL_FLOAT, rgba.data());
+    frame.position_m.resize(pixels);
+    frame.normal.resize(pixels);
+    frame.object.resize(pixels);
+    // The point at forward distance d on pixel (c, r)'s ray: eye + R (1, left, up) d.
+    const Eigen::Matrix3d rotation = camera.pose.linear();
+    const Eigen::Vector3d origin = camera.pose.translation();
+    const double tan_x = std::tan(camera.fov_x_rad / 2), tan_y = std::tan(camera.fov_y_rad / 2);
+    for (int r = 0; r < camera.height_px; ++r) {
+      const double up = (2 * (r + 0.5) / camera.height_px - 1) * tan_y;
+      for (int c = 0; c < camera.width_px; ++c) {
+        const std::size_t p = frame.index(c, r);
+        frame.normal[p] = Eigen::Vector3f(rgba[4 * p], rgba[4 * p + 1], rgba[4 * p + 2]);
+        frame.object[p] = static_cast<std::int32_t>(std::lround(rgba[4 * p + 3]));
+        frame.position_m[p] = Eigen::Vector3f::Zero();
+        if (frame.object[p] < 0) continue;
+        const double d = frame.depth_m[p], left = -(2 * (c + 0.5) / camera.width_px - 1) * tan_x;
+        frame.position_m[p] = (origin + rotation * Eigen::Vector3d(d, left * d, up * d)).cast<float>();
+      }
+    }
+  }
+  if (passes.colour) {
+    frame.colour_rgb.resize(pixels * 3);
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(0, 0, camera.width_px, camera.height_px, GL_RGB, GL_UNSIGNED_BYTE, frame.colour_rgb.data());
+  }
+  if (!passes.geometry) {
+    frame.position_m.clear();
+    frame.normal.clear();
+    frame.object.clear();
+  }
+  if (!passes.colour) frame.colour_rgb.clear();
+  if (!passes.depth) frame.depth_m.clear();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  return frame;
 }
 
 }  // namespace herbert::render

@@ -1,8 +1,9 @@
 #pragma once
 // Draws a Scene from a Camera into off-screen buffers and reads back what Passes asks for:
 // shaded colour, depth, and per pixel the world position, normal and object id (one raster pass
-// into three colour attachments: two float, one 8-bit). Meshes are uploaded once (VBOs) and
-// drawn by instance. Needs a current GlContext for its whole life.
+// into a float and an 8-bit colour attachment and depth; positions from depth and the pixel's
+// ray). Meshes are uploaded once (VBOs) and drawn by instance. Needs a current GlContext for
+// its whole life.
 
 #include <memory>
 
@@ -27,6 +28,8 @@ class Renderer {
 
   /// One frame. Same scene and camera give bit-identical buffers.
   Frame render(const Scene& scene, const Camera& camera, const Passes& passes);
+  /// The same into `frame`, reusing its buffers: no allocation when the size is unchanged.
+  void render(const Scene& scene, const Camera& camera, const Passes& passes, Frame& frame);
 
  private:
   struct Impl;

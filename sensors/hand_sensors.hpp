@@ -37,21 +37,29 @@ struct HandSensorsDef {
   /// Contacts within this distance of a switch's centre press it (chosen: a 3/8" switch under
   /// the corner of a 2" x 1/2" fingertip).
   double tip_reach_m = 0.015;
-  /// The wrist switch closes once the pivot has rocked this far (chosen: 1 degree, above the
-  /// half degree the simulated pivot chatters on its stop at rest; with the pivot's 0.5 N m/rad
-  /// spring that is 0.009 N m beyond the 0.021 N m lift-off torque).
-  double wrist_trip_rad = 1.0 * std::numbers::pi / 180.0;
+  /// The wrist switch closes once the pivot has rocked this far off its stop (chosen: 0.35
+  /// degree, half as much again as the damped pivot wanders at rest or with the arm at full
+  /// speed; against the 0.5 N m/rad spring and the assembly's own weight that travel costs
+  /// 0.004 N m beyond the 0.021 N m at which the pivot lifts off, 3.2).
+  double wrist_trip_rad = 0.35 * std::numbers::pi / 180.0;
   /// Crossed IRs: range for the white reference sheet square on (3.2: "tuned down to 4 inches").
   double crossed_ir_range_m = 4.0 * 0.0254;
   double crossed_ir_noise = 0.05;             ///< per-sample intensity noise (chosen: 5%)
   /// Crossed IR cone: 6 degrees half-width ("a tight cone", chosen); its specular lobe is broad
-  /// (chosen: 40 degrees), because "the whole curved outer surface [of a can] contributes to
-  /// the reflected signal" (3.2), while a can top seen 60 degrees off square stays dark.
-  IrBeamDef crossed_ir_beam{0.105, 0.3, 0.70, 0.26, 4.0};
+  /// (chosen: 60 degrees), because "the whole curved outer surface [of a can] contributes to
+  /// the reflected signal" (3.2): a can's side, met 30 degrees off square by the tilted beam,
+  /// is seen out to 85 mm, while its top, 60 degrees off square, only within 40 mm.
+  IrBeamDef crossed_ir_beam{0.105, 0.3, 1.05, 0.26, 4.0};
   /// The finger beam stops this short of each jaw's face (chosen: the emitter and detector
   /// sit in the jaws' rubber tubes).
   double finger_beam_inset_m = 0.003;
 };
+
+/// Fingertip heights above the table of figure 3-5's three panels (chosen: the report gives
+/// none, only that the side fields "cross over the centerline when the hand is about 1 inch
+/// off the surface of the table", 3.6): 1/4" and 1/2", where they overlap on the centreline,
+/// and 1", where they are just parting.
+inline constexpr std::array<double, 3> kFigure3_5Heights_m{0.25 * 0.0254, 0.5 * 0.0254, 1.0 * 0.0254};
 
 /// The crossed IRs alone, for placing a hand anywhere (tests, figure 3-5's picture).
 class CrossedIr {

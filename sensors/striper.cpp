@@ -43,25 +43,43 @@ struct LightStriper::Views {
   render::GlContext context;
   render::Renderer renderer{context};
   StriperScene scene;
-  render::Camera camera, laser_view;
-  Eigen::Isometry3d laser = Eigen::Isometry3d::Identity();  ///< laser frame at the last render
-  std::vector<Eigen::Isometry3d> rendered_poses;
-  Eigen::Isometry3d rendered_camera = Eigen::Isometry3d::Identity();
-  bool rendered = false;
-  render::Frame shadow;     ///< depth from the laser
-  std::vector<float> filter;  ///< transmission per camera pixel (column-major)
-  double threshold = 0.0;   ///< smallest brightness that is a spot
-  // Per camera pixel, column-major (scan line c, pixel r at c * height + r):
-  std::vector<float> along, up, side;   ///< point in the laser frame: x, z, y (m)
-  /// Camera-side part of the return: rho_d cos(view) T / r_camera, zero when too oblique. With the
-  /// laser side cos(incidence) / r_laser it makes the spot's brightness (chosen model: Lambert's
-  /// cosine at the laser, the patch's foreshortening at the camera, each path's spreading).
-  std::vector<float> brightness;
+  render::Camera camera;      ///< the striper's camera, posed at the latest deflection
+  render::Camera wide;        ///< the camera widened by the margin, posed at the last render
+  render::Camera laser_view;  ///< the laser's depth map camera at the last render
+  render::Frame geometry, shadow;  ///< the last render's buffers (shadow: depth from the laser)
+  std::vector<Eigen::Isometry3d> rendered_poses;  ///< every instance in the world at the last render
+  std::vector<Eigen::Isometry3d> rendered_camera_in;  ///< the camera in every instance's frame then
+  std::vector<float> filter;  ///< transmission per wide pixel (column-major)
+  double threshold = 0.0;     ///< smallest brightness that is a spot
+  // Per wide pixel, column-major (scan line c, pixel r at c * height + r):
+  std::vector<float> local_x, local_y, local_z;  ///< the point in its object's frame
+  std::vector<Eigen::Vector3f> local_normal;     ///< the normal in its object's frame
+  /// Diffuse reflectance at 633 nm times the filter's transmission, rho_d T. With cos(view) /
+  /// r_camera and cos(incidence) / r_laser, taken at the deflection's own time, it makes the
+  /// spot's brightness (chosen model: Lambert's cosine at the laser, the patch's foreshortening
+  /// at the camera, each path's spreading).
+  std::vector<float> reflectance;
   std::vector<std::int32_t> object;
   std::vector<std::uint8_t> joined;     ///< pixel and the next one up lie on one surface
-  std::vector<Eigen::Vector3f> position, normal;
-  std::vector<int> highlight_row;       ///< per scan line: first narrow highlight, -1 none
-  std::vector<std::int32_t> highlight_object;
+  /// Per wide scan line, bottom up: the runs of pixels joined into one surface (first and last
+  /// pixel), those of line c at runs[first_run[c]] up to runs[first_run[c + 1]].
+  struct Run {
+    int first, last;
+  };
+  std::vector<Run> runs;
+  std::vector<int> first_run;
+  std::vector<float> distance;  ///< per pixel of a run: from this deflection's sheet (scratch)
+  std::vector<int> highlight_row;       ///< per wide scan line: first narrow highlight, -1 none
+  // Per deflection, reused: each instance's sheet plane in its own frame, and each wide scan
+  // line's spot (the point now, its object, whether a highlight).
+  std::vector<Eigen::Vector4f> plane;
+  struct Spot {
+    Eigen::Vector3d at;
+    Eigen::Vector2d pixel;  ///< in the camera now
+    std::int32_t object = -1;
+    bool highlight = false;
+  };
+  std::vector<Spot> spots;
 
   Views(const Simulation& sim, const robot::RobotDescription& robot) : scene(renderer, sim, robot) {}
 };
@@ -75,6 +93,10 @@ LightStriper::LightStriper(const Simulation& sim, const robot::RobotDescription&
   v.camera.height_px = def_.pixels_per_line;
   v.camera.near_m = 0.02;
   v.camera.far_m = 2 * def_.max_range_m + 10;
+  // The same pixels, more of them: a pinhole's half-width grows with the tangent.
+  v.wide = v.camera;
+  v.wide.width_px = vision::kScanLines + 2 * def_.view_margin_px;
+  v.wide.fov_x_rad = 2 * std::atan(std::tan(def_.fov_across_rad / 2) * v.wide.width_px / vision::kScanLines);
   v.laser_view.fov_x_rad = kShadowFovXRad;
   v.laser_view.fov_y_rad = def_.sweep_span_rad + 2 * kShadowMarginRad;
   v.laser_view.width_px = def_.shadow_map_width_px;
@@ -82,17 +104,19 @@ LightStriper::LightStriper(const Simulation& sim, const robot::RobotDescription&
   v.laser_view.near_m = 0.02;
   v.laser_view.far_m = v.camera.far_m;
   const int h = def_.pixels_per_line;
-  v.filter.resize(static_cast<std::size_t>(vision::kScanLines) * h);
-  render::Camera axis = v.camera;
+  v.filter.resize(static_cast<std::size_t>(v.wide.width_px) * h);
+  render::Camera axis = v.wide;
   axis.pose = Eigen::Isometry3d::Identity();
-  for (int c = 0; c < vision::kScanLines; ++c)
+  for (int c = 0; c < v.wide.width_px; ++c)
     for (int r = 0; r < h; ++r)
       v.filter[static_cast<std::size_t>(c) * h + r] =
           static_cast<float>(filterTransmission(def_, std::acos(axis.rayDirection(c + 0.5, r + 0.5).x())));
   v.threshold = def_.reference_reflectance * filterTransmission(def_, 0.0) / (def_.max_range_m * def_.max_range_m);
 }
 
-LightStriper::~LightStriper() = default;
+// The renderer frees its buffers in whatever context is current: make it this one (a video
+// recorder may have rendered in its own since).
+LightStriper::~LightStriper() { views_->context.makeCurrent(); }
 
 const StriperScene& LightStriper::scene() const { return views_->scene; }
 
@@ -125,16 +149,19 @@ double LightStriper::nextDeflectionTime() const {
   return def_.phase_s + def_.sweep_period_s * (sweep_ + static_cast<double>(row_) / vision::kDeflections);
 }
 
-bool LightStriper::sceneMoved() const {
+bool LightStriper::viewsStale() const {
+  if (views_age_ < 0) return true;
+  if (views_age_ < def_.views_interval_deflections) return false;
+  // What the camera sees of an object changes when the camera moves relative to that object
+  // (its frame): in position (parallax, occlusion) or direction (the field's edges).
   const Views& v = *views_;
-  const auto moved = [&](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-    return (a.translation() - b.translation()).norm() > def_.motion_tolerance_m ||
-           Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() > def_.motion_tolerance_rad;
-  };
-  if (!v.rendered || moved(v.camera.pose, v.rendered_camera)) return true;
   const auto& instances = v.scene.scene().instances;
-  for (std::size_t i = 0; i < instances.size(); ++i)
-    if (moved(instances[i].pose, v.rendered_poses[i])) return true;
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    const Eigen::Isometry3d now = instances[i].pose.inverse() * v.camera.pose, then = v.rendered_camera_in[i];
+    if ((now.translation() - then.translation()).norm() > def_.motion_tolerance_m ||
+        Eigen::AngleAxisd(now.linear().transpose() * then.linear()).angle() > def_.motion_tolerance_rad)
+      return true;
+  }
   return false;
 }
 
@@ -142,73 +169,87 @@ void LightStriper::renderViews(const Simulation& sim) {
   Views& v = *views_;
   v.context.makeCurrent();
   ++renders_;
-  v.laser = sim.body().linkFrame("laser_emitter");
+  views_age_ = 0;
+  const Eigen::Isometry3d laser = sim.body().linkFrame("laser_emitter");
   const double mid = def_.top_declination_rad + def_.sweep_span_rad / 2;
-  v.laser_view.pose = v.laser * Eigen::AngleAxisd(mid, Eigen::Vector3d::UnitY());
+  v.laser_view.pose = laser * Eigen::AngleAxisd(mid, Eigen::Vector3d::UnitY());
+  v.wide.pose = v.camera.pose;
   const render::Scene& scene = v.scene.scene();
-  v.shadow = v.renderer.render(scene, v.laser_view, render::Passes{false, true, false});
-  const render::Frame f = v.renderer.render(scene, v.camera, render::Passes{false, false, true});
-  v.rendered_camera = v.camera.pose;
+  v.renderer.render(scene, v.laser_view, render::Passes{false, true, false}, v.shadow);
+  v.renderer.render(scene, v.wide, render::Passes{false, false, true}, v.geometry);
+  const render::Frame& f = v.geometry;
   v.rendered_poses.clear();
-  for (const render::Instance& i : scene.instances) v.rendered_poses.push_back(i.pose);
-  v.rendered = true;
+  v.rendered_camera_in.clear();
+  for (const render::Instance& i : scene.instances) {
+    v.rendered_poses.push_back(i.pose);
+    v.rendered_camera_in.push_back(i.pose.inverse() * v.wide.pose);
+  }
+  // Per material: diffuse reflectance at 633 nm, and the share of a lamp it mirrors.
+  std::vector<double> diffuse, mirrored;
+  for (const render::Material& m : scene.materials) {
+    diffuse.push_back(m.laser_reflectance * diffuseShare(m.specularity));
+    mirrored.push_back(m.specularity * def_.lamp_highlight_gain / filterTransmission(def_, 0));
+  }
 
-  const int h = def_.pixels_per_line;
-  const std::size_t n = static_cast<std::size_t>(vision::kScanLines) * h;
-  v.along.assign(n, 0);
-  v.up.assign(n, 0);
-  v.side.assign(n, 0);
-  v.brightness.assign(n, 0);
-  v.object.assign(n, -1);
+  const int w = v.wide.width_px, h = def_.pixels_per_line;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  v.local_x.resize(n);
+  v.local_y.resize(n);
+  v.local_z.resize(n);
+  v.local_normal.resize(n);
+  v.runs.clear();
+  v.first_run.assign(1, 0);
+  v.reflectance.assign(n, 0);
+  v.object.resize(n);
   v.joined.assign(n, 0);
-  v.position.assign(n, Eigen::Vector3f::Zero());
-  v.normal.assign(n, Eigen::Vector3f::Zero());
-  v.highlight_row.assign(vision::kScanLines, -1);
-  v.highlight_object.assign(vision::kScanLines, -1);
-  const Eigen::Isometry3d laser_inverse = v.laser.inverse();
-  const Eigen::Vector3d eye = v.camera.pose.translation();
-  const double min_view_cos = std::cos(def_.max_view_angle_rad);
+  v.highlight_row.assign(static_cast<std::size_t>(w), -1);
+  const Eigen::Vector3d eye = v.wide.pose.translation();
   const auto& lights = sim.world().def().lights;
   std::vector<float> glare(static_cast<std::size_t>(h));
-  for (int c = 0; c < vision::kScanLines; ++c) {
+  for (int c = 0; c < w; ++c) {
     for (int r = 0; r < h; ++r) {
       const std::size_t src = f.index(c, r), i = static_cast<std::size_t>(c) * h + r;
       glare[static_cast<std::size_t>(r)] = 0;
       v.object[i] = f.object[src];
       if (f.object[src] < 0) continue;
       const Eigen::Vector3d x = f.position_m[src].cast<double>(), normal = f.normal[src].cast<double>();
-      v.position[i] = f.position_m[src];
-      v.normal[i] = f.normal[src];
-      const Eigen::Vector3d in_laser = laser_inverse * x;
-      v.along[i] = static_cast<float>(in_laser.x());
-      v.up[i] = static_cast<float>(in_laser.z());
-      v.side[i] = static_cast<float>(in_laser.y());
-      const render::Material& m =
-          scene.materials[static_cast<std::size_t>(scene.instances[static_cast<std::size_t>(f.object[src])].material)];
+      const Eigen::Isometry3d& pose = v.rendered_poses[static_cast<std::size_t>(f.object[src])];
+      const Eigen::Vector3f local = (pose.linear().transpose() * (x - pose.translation())).cast<float>();
+      v.local_x[i] = local.x();
+      v.local_y[i] = local.y();
+      v.local_z[i] = local.z();
+      v.local_normal[i] = (pose.linear().transpose() * normal).cast<float>();
+      const auto material = static_cast<std::size_t>(scene.instances[static_cast<std::size_t>(f.object[src])].material);
+      v.reflectance[i] = static_cast<float>(diffuse[material] * v.filter[i]);
       const Eigen::Vector3d to_eye = eye - x;
       const double r_camera = to_eye.norm();
-      const double view_cos = normal.dot(to_eye) / r_camera;
-      if (view_cos >= min_view_cos)
-        v.brightness[i] =
-            static_cast<float>(m.laser_reflectance * diffuseShare(m.specularity) * view_cos * v.filter[i] / r_camera);
       // A lamp mirrored toward the camera (in units of the detection threshold).
       double g = 0;
       for (const world::LightDef& lamp : lights) {
         const Eigen::Vector3d to_lamp = (lamp.at_m - x).normalized();
         const double n_l = normal.dot(to_lamp);
         if (n_l <= 0) continue;
-        const Eigen::Vector3d mirrored = 2 * n_l * normal - to_lamp;
-        const double lobe = mirrored.dot(to_eye / r_camera);
+        const Eigen::Vector3d mirror = 2 * n_l * normal - to_lamp;
+        const double lobe = mirror.dot(to_eye / r_camera);
         if (lobe > 0) g += lamp.intensity * std::pow(lobe, def_.highlight_shininess);
       }
-      glare[static_cast<std::size_t>(r)] =
-          static_cast<float>(m.specularity * def_.lamp_highlight_gain * g * v.filter[i] / filterTransmission(def_, 0));
+      glare[static_cast<std::size_t>(r)] = static_cast<float>(mirrored[material] * g * v.filter[i]);
     }
     for (int r = 0; r + 1 < h; ++r) {
       const std::size_t i = static_cast<std::size_t>(c) * h + r;
       v.joined[i] = v.object[i] >= 0 && v.object[i] == v.object[i + 1] &&
-                    (v.position[i] - v.position[i + 1]).norm() < kMaxPixelGapM;
+                    (f.position_m[f.index(c, r)] - f.position_m[f.index(c, r + 1)]).norm() < kMaxPixelGapM;
     }
+    for (int r = 0; r + 1 < h; ++r) {
+      const std::size_t i = static_cast<std::size_t>(c) * h + r;
+      if (!v.joined[i]) continue;
+      if (r > 0 && v.joined[i - 1]) {
+        v.runs.back().last = r + 1;
+      } else {
+        v.runs.push_back({r, r + 1});
+      }
+    }
+    v.first_run.push_back(static_cast<int>(v.runs.size()));
     // The first narrow highlight up the line (a wide glare is ambient light, 4.1).
     for (int r = 0; r < h;) {
       if (glare[static_cast<std::size_t>(r)] < 1) {
@@ -219,7 +260,6 @@ void LightStriper::renderViews(const Simulation& sim) {
       while (end < h && glare[static_cast<std::size_t>(end)] >= 1) ++end;
       if (end - r <= def_.narrow_spot_px) {
         v.highlight_row[static_cast<std::size_t>(c)] = r;
-        v.highlight_object[static_cast<std::size_t>(c)] = v.object[static_cast<std::size_t>(c) * h + r];
         break;
       }
       r = end;
@@ -229,16 +269,29 @@ void LightStriper::renderViews(const Simulation& sim) {
 
 vision::DisparityLine LightStriper::deflect(const Simulation& sim) {
   Views& v = *views_;
-  v.scene.update(sim);
+  const render::Scene& scene = v.scene.update(sim);
   v.camera.pose = sim.body().linkFrame("striper_camera") * Eigen::AngleAxisd(def_.scan_tilt_rad, Eigen::Vector3d::UnitX());
-  if (sceneMoved()) renderViews(sim);
+  if (viewsStale()) renderViews(sim);
+  ++views_age_;
 
+  // This deflection's sheet from the laser as it is now: its plane in every instance's frame.
+  const Eigen::Isometry3d laser = sim.body().linkFrame("laser_emitter");
   const double a = declination(row_);
-  const double sin_a = std::sin(a), cos_a = std::cos(a);
+  const Eigen::Vector3d origin = laser.translation();
+  const Eigen::Vector3d sheet_normal = laser.linear() * Eigen::Vector3d(std::sin(a), 0, std::cos(a));
+  const Eigen::Vector3d sheet_forward = laser.linear() * Eigen::Vector3d(std::cos(a), 0, -std::sin(a));
+  const Eigen::Vector3d sheet_side = laser.linear().col(1);
   const double fan = std::tan(def_.sheet_fan_rad / 2);
-  const Eigen::Vector3d origin = v.laser.translation();
+  const Eigen::Vector3d eye = v.camera.pose.translation();
+  const double min_view_cos = std::cos(def_.max_view_angle_rad);
+  v.plane.resize(scene.instances.size());
+  for (std::size_t k = 0; k < scene.instances.size(); ++k) {
+    const Eigen::Isometry3d& pose = scene.instances[k].pose;
+    v.plane[k] << (pose.linear().transpose() * sheet_normal).cast<float>(),
+        static_cast<float>(sheet_normal.dot(pose.translation() - origin));
+  }
   const double texel = kShadowFovXRad / def_.shadow_map_width_px;
-  const int h = def_.pixels_per_line;
+  // Seen by the laser: tested as at the last render, where the depth map was made.
   const auto lit = [&](const Eigen::Vector3d& x, double cos_incidence) {
     const std::optional<Eigen::Vector3d> p = v.laser_view.project(x);
     if (!p) return false;
@@ -249,51 +302,95 @@ vision::DisparityLine LightStriper::deflect(const Simulation& sim) {
     return p->z() <= v.shadow.depth_m[v.shadow.index(u, w)] + bias;
   };
 
+  // Each rendered scan line's spot: the first sheet crossing up the line that is bright and lit,
+  // or the first narrow highlight if that comes first.
+  const int width = v.wide.width_px, h = def_.pixels_per_line;
+  v.spots.assign(static_cast<std::size_t>(width), Views::Spot{});
+  v.distance.resize(static_cast<std::size_t>(h));
+  for (int c = 0; c < width; ++c) {
+    const int glint = v.highlight_row[static_cast<std::size_t>(c)];
+    const int last = glint >= 0 ? glint : h - 1;
+    const std::size_t column = static_cast<std::size_t>(c) * h;
+    Views::Spot& spot = v.spots[static_cast<std::size_t>(c)];
+    int spot_row = h;
+    for (int k = v.first_run[static_cast<std::size_t>(c)]; k < v.first_run[static_cast<std::size_t>(c) + 1] && spot_row == h; ++k) {
+      const Views::Run run = v.runs[static_cast<std::size_t>(k)];
+      if (run.first >= last) break;
+      const int end = std::min(run.last, last);
+      const auto o = static_cast<std::size_t>(v.object[column + static_cast<std::size_t>(run.first)]);
+      const Eigen::Vector4f& plane = v.plane[o];
+      for (int r = run.first; r <= end; ++r) {
+        const std::size_t i = column + r;
+        v.distance[static_cast<std::size_t>(r)] =
+            plane.x() * v.local_x[i] + plane.y() * v.local_y[i] + plane.z() * v.local_z[i] + plane.w();
+      }
+      for (int r = run.first; r < end; ++r) {
+        const float s0 = v.distance[static_cast<std::size_t>(r)], s1 = v.distance[static_cast<std::size_t>(r) + 1];
+        if ((s0 > 0) == (s1 > 0)) continue;  // the sheet does not cross between these two pixels
+        const std::size_t i = column + r, j = i + 1;
+        const float t = s0 / (s0 - s1);
+        const Eigen::Vector3f local(v.local_x[i] + t * (v.local_x[j] - v.local_x[i]),
+                                    v.local_y[i] + t * (v.local_y[j] - v.local_y[i]),
+                                    v.local_z[i] + t * (v.local_z[j] - v.local_z[i]));
+        const Eigen::Vector3d x = scene.instances[o].pose * local.cast<double>();
+        const double forward = sheet_forward.dot(x - origin), lateral = sheet_side.dot(x - origin);
+        if (forward <= 0 || std::abs(lateral) > fan * forward) continue;  // outside the sheet's fan
+        const std::size_t nearer = t < 0.5f ? i : j;
+        const Eigen::Vector3d normal = scene.instances[o].pose.linear() * v.local_normal[nearer].cast<double>();
+        const Eigen::Vector3d to_laser = origin - x, to_eye = eye - x;
+        const double r_laser = to_laser.norm(), r_camera = to_eye.norm();
+        const double cos_incidence = std::abs(normal.dot(to_laser)) / r_laser, view_cos = normal.dot(to_eye) / r_camera;
+        if (view_cos < min_view_cos || v.reflectance[nearer] * view_cos / r_camera * cos_incidence / r_laser < v.threshold)
+          continue;
+        if (!lit(v.rendered_poses[o] * local.cast<double>(), std::max(cos_incidence, 1e-3))) continue;
+        spot = {x, Eigen::Vector2d::Zero(), static_cast<std::int32_t>(o), false};
+        spot_row = r;
+        break;
+      }
+    }
+    if (glint >= 0 && glint < spot_row) {
+      const std::size_t i = column + static_cast<std::size_t>(glint);
+      const Eigen::Vector3d local(v.local_x[i], v.local_y[i], v.local_z[i]);
+      spot = {scene.instances[static_cast<std::size_t>(v.object[i])].pose * local, Eigen::Vector2d::Zero(), v.object[i], true};
+    }
+    if (spot.object < 0) continue;
+    const std::optional<Eigen::Vector3d> p = v.camera.project(spot.at);
+    if (p) spot.pixel = p->head<2>();
+    else spot.object = -1;
+  }
+
+  // Into the camera as it is now: each spot on the scan line it falls on, the first up the
+  // line winning; where neighbouring spots on one surface fall more than a scan line apart
+  // (the scene nearing or turning since the render) the lines between get the surface too.
   vision::DisparityLine line;
   line.sweep = sweep_;
   line.row = row_;
+  line.disparity.fill(vision::kNoReturn);
   auto& objects = current_.object[static_cast<std::size_t>(row_)];
   auto& highlights = current_.highlight[static_cast<std::size_t>(row_)];
-  for (int c = 0; c < vision::kScanLines; ++c) {
-    const int glint = v.highlight_row[static_cast<std::size_t>(c)];
-    const int last = glint >= 0 ? glint : h - 1;
-    int spot = vision::kNoReturn;
-    std::int32_t spot_object = -1;
-    const std::size_t column = static_cast<std::size_t>(c) * h;
-    for (int r = 0; r < last; ++r) {
-      const std::size_t i = column + r, j = i + 1;
-      if (!v.joined[i]) continue;
-      const double s0 = sin_a * v.along[i] + cos_a * v.up[i], s1 = sin_a * v.along[j] + cos_a * v.up[j];
-      if ((s0 > 0) == (s1 > 0)) continue;  // the sheet does not cross between these two pixels
-      const double t = s0 / (s0 - s1);
-      const double forward = cos_a * (v.along[i] + t * (v.along[j] - v.along[i])) - sin_a * (v.up[i] + t * (v.up[j] - v.up[i]));
-      const double lateral = v.side[i] + t * (v.side[j] - v.side[i]);
-      if (forward <= 0 || std::abs(lateral) > fan * forward) continue;  // outside the sheet's fan
-      const Eigen::Vector3d x = (v.position[i] + static_cast<float>(t) * (v.position[j] - v.position[i])).cast<double>();
-      const std::size_t nearer = t < 0.5 ? i : j;
-      const Eigen::Vector3d to_laser = origin - x;
-      const double r_laser = to_laser.norm();
-      const double cos_incidence = std::abs(v.normal[nearer].cast<double>().dot(to_laser)) / r_laser;
-      if (v.brightness[nearer] * cos_incidence / r_laser < v.threshold) continue;
-      if (!lit(x, std::max(cos_incidence, 1e-3))) continue;
-      spot = r + (t < 0.5 ? 0 : 1);
-      spot_object = v.object[nearer];
-      break;
+  objects.fill(-1);
+  highlights.fill(false);
+  const auto put = [&](double u, double pixel, const Views::Spot& spot) {
+    const int x = static_cast<int>(std::floor(u)), d = static_cast<int>(std::floor(pixel));
+    if (x < 0 || x >= vision::kScanLines || d < 0 || d >= vision::kNoReturn) return;
+    if (d >= line.disparity[static_cast<std::size_t>(x)]) return;
+    line.disparity[static_cast<std::size_t>(x)] = static_cast<std::uint8_t>(d);
+    objects[static_cast<std::size_t>(x)] = spot.object;
+    highlights[static_cast<std::size_t>(x)] = spot.highlight;
+  };
+  for (int c = 0; c < width; ++c) {
+    const Views::Spot& spot = v.spots[static_cast<std::size_t>(c)];
+    if (spot.object < 0) continue;
+    put(spot.pixel.x(), spot.pixel.y(), spot);
+    if (c + 1 == width) continue;
+    const Views::Spot& next = v.spots[static_cast<std::size_t>(c) + 1];
+    if (next.object != spot.object || next.highlight != spot.highlight || (next.at - spot.at).norm() > kMaxPixelGapM)
+      continue;
+    const double from = std::floor(spot.pixel.x()), to = std::floor(next.pixel.x());
+    for (double x = std::min(from, to) + 1; x < std::max(from, to); ++x) {
+      const double k = (x + 0.5 - spot.pixel.x()) / (next.pixel.x() - spot.pixel.x());
+      put(x, spot.pixel.y() + k * (next.pixel.y() - spot.pixel.y()), spot);
     }
-    bool is_glint = false;
-    if (glint >= 0 && glint < spot) {
-      spot = glint;
-      spot_object = v.highlight_object[static_cast<std::size_t>(c)];
-      is_glint = true;
-    }
-    if (spot >= vision::kNoReturn) {
-      spot = vision::kNoReturn;
-      spot_object = -1;
-      is_glint = false;
-    }
-    line.disparity[static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(spot);
-    objects[static_cast<std::size_t>(c)] = spot_object;
-    highlights[static_cast<std::size_t>(c)] = is_glint;
   }
   current_.image.sweep = sweep_;
   current_.image.disparity[static_cast<std::size_t>(row_)] = line.disparity;

@@ -12,11 +12,15 @@
 // highlights that every deflection sees at the same pixel: the constant-disparity streaks of
 // figure 4-6. Too far, dark, specular and steep surfaces give nothing.
 //
-// How (shared/bullet-notes.md, "OSMesa"): positions, normals and object ids are rendered once
-// from the camera, and a depth map once from the laser, and reused for as long as nothing in the
-// scene has moved; each deflection's stripe is then found by intersecting every scan line's
-// points with that deflection's sheet plane. When anything moves (the robot drives, the arm
-// swings, a can falls) both are rendered again at that deflection's own time.
+// How (shared/bullet-notes.md, "OSMesa"): positions, normals and object ids are rendered from
+// the camera, and a depth map from the laser, at most once per short interval (StriperDef::
+// views_interval_deflections) and only when something has moved relative to the camera. Each
+// rendered point is kept in the frame of the object it lies on, so at every deflection's own
+// time it is carried to where its object is then (the robot turning or driving, the arm
+// swinging, a can falling); that deflection's sheet, from the laser as it is then, is met with
+// every scan line's points, and the stripe found is projected into the camera as it is then.
+// Only what is visible (and the laser's shadows) is as at the last render. The camera is
+// rendered a margin wider than its field, so a turn within the interval loses no scan lines.
 
 #include <array>
 #include <cstdint>
@@ -45,8 +49,9 @@ struct StriperDef {
   /// from the shadow (figure 4-7, right).
   double scan_tilt_rad = 2 * kDeg;
   /// A matte surface of reference reflectance facing the sensor returns a spot just bright enough
-  /// at this range (chosen: cans return out past 6 ft, the 4.1 coverage; far walls do not).
-  double max_range_m = 3.0;
+  /// at this range (chosen: an aluminium can 6 ft away returns 6 to 9 of its 9 px, near the "at
+  /// least 8 pixels" of 4.2; white walls return to about this range, as behind figure 4-6's bench).
+  double max_range_m = 3.5;
   double reference_reflectance = 0.8;      ///< white paper (chosen)
   /// Surfaces seen more obliquely than this from their normal return nothing (chosen: "a steep
   /// angle relative to the camera's line of sight", 4.2).
@@ -61,10 +66,18 @@ struct StriperDef {
   /// The timer's "skinny line" circuit: brighter runs along the scan line longer than this are
   /// ambient light, not a spot (chosen; 4.1).
   int narrow_spot_px = 4;
-  /// Re-render when any object, the camera or the laser has moved more than this since the last
-  /// render (chosen: under a pixel at 1 m, 4 mm; a parked arm's servos hunt by less).
-  double motion_tolerance_m = 0.003;
-  double motion_tolerance_rad = 0.003;
+  /// The views are rendered again at most once per this many deflections (chosen: 4, 0.14 s, in
+  /// which the base turns at most 3.1 degrees and drives 35 mm), and only when the camera has
+  /// moved relative to some object, in that object's frame, by more than the tolerances since
+  /// the last render (chosen: 1 cm or 1 degree, where what is hidden behind an edge changes by
+  /// a pixel or two; smaller motions, such as the parked servos' hunting, are followed exactly
+  /// by the rendered points themselves and need no render).
+  int views_interval_deflections = 4;
+  double motion_tolerance_m = 0.01;
+  double motion_tolerance_rad = 1 * kDeg;
+  /// Extra columns rendered on each side of the camera's field (chosen: 16 px, 3.75 degrees,
+  /// more than the base turns in views_interval_deflections).
+  int view_margin_px = 16;
   int shadow_map_width_px = 384;           ///< the laser's depth map (chosen: 9 mm at 2 m)
   int shadow_map_height_px = 256;
 };
@@ -91,7 +104,9 @@ class LightStriper {
   /// Simulated time (s) at which the next deflection is imaged.
   double nextDeflectionTime() const;
   /// Images the next deflection from the simulation as it is now (step it to
-  /// nextDeflectionTime() first). The line goes to the vision processors.
+  /// nextDeflectionTime() first). The line goes to the vision processors. Meant to be called
+  /// once each time the stepping loop's clock reaches nextDeflectionTime(): a fraction of a
+  /// millisecond, plus a render at most once per views_interval_deflections while things move.
   vision::DisparityLine deflect(const Simulation& sim);
   /// The last complete sweep, if any.
   const std::optional<StriperSweep>& lastSweep() const { return last_; }
@@ -112,13 +127,14 @@ class LightStriper {
  private:
   struct Views;
   void renderViews(const Simulation& sim);
-  bool sceneMoved() const;
+  bool viewsStale() const;
 
   StriperDef def_;
   std::unique_ptr<Views> views_;
   std::uint32_t sweep_ = 0;
   int row_ = 0;
   long renders_ = 0;
+  int views_age_ = -1;  ///< deflections imaged since the last render; -1 before the first
   StriperSweep current_;
   std::optional<StriperSweep> last_;
 };

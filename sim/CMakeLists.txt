@@ -11,8 +11,8 @@ add_library(herbert_sim STATIC ${herbert_sim_sources})
 add_library(herbert::sim ALIAS herbert_sim)
 target_include_directories(herbert_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(herbert_sim
-  PUBLIC herbert::body_interface Eigen3::Eigen PkgConfig::BULLET yaml-cpp
-  PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML PkgConfig::XXHASH assimp::assimp herbert::warnings)
+  PUBLIC herbert::body_interface herbert::controller Eigen3::Eigen PkgConfig::BULLET yaml-cpp
+  PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML PkgConfig::XXHASH PkgConfig::CAIRO assimp::assimp herbert::warnings)
 if(TARGET herbert::render)
   target_link_libraries(herbert_sim PUBLIC herbert::render)
 endif()

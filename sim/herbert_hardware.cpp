@@ -6,6 +6,8 @@
 
 #include <urdf_model/model.h>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace herbert {
@@ -18,6 +20,44 @@ ServoDef railed(ServoDef def, const robot::RobotDescription& description, const 
   def.lower = limits->lower;
   def.upper = limits->upper;
   return def;
+}
+
+/// Damping of the finger pivot (chosen). The servos never hold the hand quite still (at rest
+/// its acceleration jitters by 2-5 m/s^2), while only the 0.021 N m trip torque holds the
+/// assembly on its stop, so about 1 m/s^2 lifts it off: undamped, each lift-off became a hop
+/// of up to 1 degree at rest and 2 while the arm moves. This much keeps it within a quarter of
+/// a degree at 240 Hz (a stronger damper gains nothing once it stops the rocking within one
+/// step).
+constexpr double kPivotDamping_nms_per_rad = 1.0;
+/// The damper's torque is limited (chosen: ten times the trip torque), so that it only soaks up
+/// the arm's jitter: a hard push, such as a can jammed against the assembly, still swings it
+/// back at once instead of knocking the can away.
+constexpr double kPivotDamperMax_nm = 0.2;
+
+/// Everything that rocks on the finger pivot (the assembly and its jaws): the torque of its
+/// weight about the pivot axis and its moment of inertia about that axis, in the current pose.
+struct PivotLoad {
+  double gravity_torque_nm = 0.0;
+  double inertia_kgm2 = 0.0;
+};
+
+PivotLoad pivotLoad(const btMultiBody& mb, int pivot_link) {
+  const btVector3 axis = quatRotate(mb.getLink(pivot_link).m_collider->getWorldTransform().getRotation(),
+                                    mb.getLink(pivot_link).getAxisTop(0));
+  const btVector3 pivot = mb.localPosToWorld(pivot_link, -mb.getLink(pivot_link).m_dVector);
+  PivotLoad load;
+  for (int link = pivot_link; link < mb.getNumLinks(); ++link) {
+    int ancestor = link;
+    while (ancestor > pivot_link) ancestor = mb.getParent(ancestor);
+    if (ancestor != pivot_link) continue;
+    const btTransform& com = mb.getLink(link).m_collider->getWorldTransform();
+    const btVector3 lever = com.getOrigin() - pivot;
+    const double mass = mb.getLinkMass(link);
+    const btVector3 local_axis = com.getBasis().transpose() * axis;
+    load.gravity_torque_nm += lever.cross(btVector3(0, 0, -9.81 * mass)).dot(axis);
+    load.inertia_kgm2 += mb.getLinkInertia(link).dot(local_axis * local_axis) + mass * lever.cross(axis).length2();
+  }
+  return load;
 }
 
 }  // namespace
@@ -47,19 +87,7 @@ HerbertHardware::HerbertHardware(const HardwareDef& def, const robot::RobotDescr
       pivot_link_(body.jointLink(arm::kFingerPivotJoint)) {
   // The weight of the finger assembly and jaws pulls it onto its stop; the spring's preload
   // lifts all but the trip torque, so the pivot lifts off at exactly that torque (3.2).
-  const btMultiBody& mb = body_.multibody();
-  const btVector3 axis = quatRotate(mb.getLink(pivot_link_).m_collider->getWorldTransform().getRotation(),
-                                    mb.getLink(pivot_link_).getAxisTop(0));
-  const btVector3 pivot = mb.localPosToWorld(pivot_link_, -mb.getLink(pivot_link_).m_dVector);
-  double gravity_torque = 0.0;
-  for (int link = pivot_link_; link < mb.getNumLinks(); ++link) {
-    int ancestor = link;
-    while (ancestor > pivot_link_) ancestor = mb.getParent(ancestor);
-    if (ancestor != pivot_link_) continue;
-    const btVector3 com = mb.getLink(link).m_collider->getWorldTransform().getOrigin();
-    gravity_torque += (com - pivot).cross(btVector3(0, 0, -9.81 * mb.getLinkMass(link))).dot(axis);
-  }
-  pivot_preload_nm_ = -gravity_torque - def_.pivot_trip_torque_nm;
+  pivot_preload_nm_ = -pivotLoad(body_.multibody(), pivot_link_).gravity_torque_nm - def_.pivot_trip_torque_nm;
 }
 
 void HerbertHardware::beforeStep(double dt_s) {
@@ -74,8 +102,13 @@ void HerbertHardware::beforeStep(double dt_s) {
   for (Servo* s : {&shoulder_, &elbow_, &jaw_}) s->update(dt_s);
   base_.setCommands(commands_.translate, commands_.rotate);
   base_.update(dt_s);
-  const double q = body_.multibody().getJointPos(pivot_link_);
-  body_.multibody().addJointTorque(pivot_link_, pivot_preload_nm_ - def_.pivot_spring_nm_per_rad * q);
+  btMultiBody& mb = body_.multibody();
+  // The damper, integrated exactly over the step so that no physics rate makes it overshoot.
+  const double inertia = pivotLoad(mb, pivot_link_).inertia_kgm2;
+  const double damping = inertia / dt_s * (1.0 - std::exp(-kPivotDamping_nms_per_rad * dt_s / inertia));
+  const double resist = std::clamp(damping * mb.getJointVel(pivot_link_), -kPivotDamperMax_nm, kPivotDamperMax_nm);
+  mb.addJointTorque(pivot_link_, pivot_preload_nm_ - def_.pivot_spring_nm_per_rad * mb.getJointPos(pivot_link_) -
+                                     resist);
   body_.beforeStep();
 }
 

@@ -7,6 +7,8 @@
 #include <set>
 #include <utility>
 
+#include "controller/compiled_wiring.hpp"
+#include "controller/herbert_wiring.hpp"
 #include "sensors/sensor_names.hpp"
 #include "sim/yaml_reader.hpp"
 
@@ -244,6 +246,31 @@ SensorRanges readSensorRanges(const yaml::Value& value) {
   return ranges;
 }
 
+/// `controller: {kind: colony|script, boards_off: [..], levels_off: [..], failed_wires: [..]}`;
+/// every name must be one of Herbert's wiring (controller/herbert_wiring.hpp).
+ControllerDef readController(const yaml::Value& value, bool has_script) {
+  yaml::Map map(value);
+  ControllerDef def;
+  def.kind = has_script ? ControllerKind::Script : ControllerKind::Colony;
+  if (auto kind = map.optional("kind")) def.kind = kind->oneOf({"colony", "script"}) == "colony" ? ControllerKind::Colony : ControllerKind::Script;
+  static const controller::CompiledWiring herbert = controller::compile(controller::herbertWiring());
+  const auto readNames = [&](const char* key, const char* what, auto known, std::vector<std::string>& into) {
+    auto list = map.optional(key);
+    if (!list) return;
+    if (def.kind != ControllerKind::Colony) list->fail(std::string("'") + key + "' needs kind: colony");
+    for (const auto& item : list->sequence()) {
+      std::string name = item.string();
+      if (!(herbert.*known)(name)) item.fail(std::string("expected ") + what + " of Herbert's colony (see `herbert wiring`), got '" + name + "'");
+      into.push_back(std::move(name));
+    }
+  };
+  readNames("boards_off", "a board", &controller::CompiledWiring::findBoard, def.boards_off);
+  readNames("levels_off", "a level", &controller::CompiledWiring::findLevel, def.levels_off);
+  readNames("failed_wires", "a wire", &controller::CompiledWiring::findWire, def.failed_wires);
+  map.finish();
+  return def;
+}
+
 }  // namespace
 
 ScenarioDef loadScenario(const std::string& path) {
@@ -267,7 +294,12 @@ ScenarioDef loadScenario(const std::string& path) {
     for (const auto& item : v->sequence()) def.success.push_back(readSuccess(item));
   if (auto v = map.optional("failure"))
     for (const auto& item : v->sequence()) def.failure.push_back(readFailure(item));
-  if (auto v = map.optional("script")) def.script = readScript(*v, def.duration_s);
+  const std::optional<yaml::Value> script = map.optional("script");
+  if (script) def.script = readScript(*script, def.duration_s);
+  def.controller.kind = script ? ControllerKind::Script : ControllerKind::Colony;
+  if (auto v = map.optional("controller")) def.controller = readController(*v, script.has_value());
+  if (script && def.controller.kind == ControllerKind::Colony)
+    script->fail("a script cannot drive the body with the colony: remove it or set controller kind: script");
   if (auto v = map.optional("unit_seed")) def.unit_seed = v->unsignedInteger();
   if (auto v = map.optional("sensor_faults")) def.sensor_faults = readFaults(*v);
   if (auto v = map.optional("sensors")) def.sensor_ranges = readSensorRanges(*v);

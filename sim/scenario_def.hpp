@@ -1,7 +1,7 @@
 #pragma once
 // A scenario file (scenarios/*.yaml) compiled into plain definitions: which world and robot,
-// where the robot starts, how long it runs, what counts as success or failure, and (until the
-// controller drives the body) a timed script of body-interface commands.
+// where the robot starts, how long it runs, what counts as success or failure, and who drives the
+// body: Herbert's colony (the default) or a timed script of body-interface commands.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -61,6 +61,17 @@ struct SensorRanges {
   std::optional<double> ir_bottom_m, ir_top_m, hand_ir_m;
 };
 
+/// Who drives the body: the scenario's timed script, or Herbert's colony (controller/) with
+/// some of it switched off (report 2.3: shutdown switches; 3.3: levels of competence).
+enum class ControllerKind { Script, Colony };
+
+struct ControllerDef {
+  ControllerKind kind = ControllerKind::Colony;
+  std::vector<std::string> boards_off;    ///< board names, as `herbert wiring` prints them
+  std::vector<std::string> levels_off;    ///< level names
+  std::vector<std::string> failed_wires;  ///< wires cut from the start: they deliver nothing
+};
+
 struct ScenarioDef {
   std::string file;            ///< absolute path it was loaded from
   std::string name;
@@ -74,7 +85,9 @@ struct ScenarioDef {
   bool stop_on_success = true; ///< end the trial as soon as every success criterion holds
   std::vector<SuccessCriterion> success;  ///< all must hold; empty = success if it runs to the end
   std::vector<FailureCriterion> failure;  ///< any ends the trial as a failure
-  std::vector<ScriptStep> script;         ///< sorted by at_s
+  /// Default: the script when one is given, else the colony.
+  ControllerDef controller;
+  std::vector<ScriptStep> script;         ///< sorted by at_s; only with ControllerKind::Script
   /// Which robot "unit": its sensors' calibration is drawn from this seed, so trials with
   /// different trial seeds still share one robot (default 1, the one Herbert).
   std::uint64_t unit_seed = 1;

@@ -10,6 +10,9 @@
 #include <stdexcept>
 
 #include "sensors/sensor_set.hpp"
+#include "sensors/striper.hpp"
+#include "sensors/workspace_calibration.hpp"
+#include "sim/colony_brain.hpp"
 #include "sim/robot_description.hpp"
 #include "sim/scheduler.hpp"
 #include "sim/simulation.hpp"
@@ -187,34 +190,86 @@ void playScript(const std::vector<scenario::ScriptStep>& script, std::size_t& ne
   }
 }
 
-TrialResult runTrial(const ScenarioDef& scenario, std::uint64_t seed, TraceSink* sink) {
-  const world::WorldDef world = world::loadWorld(scenario.world_file);
-  const robot::RobotDescription robot = robot::loadRobot(scenario.robot_file);
-  Rng placements = stream(seed, "placements");
-  const robot::PlanarPose start = drawStart(scenario.start, placements);
-  Simulation sim(world, robot, start, scenario.physics_rate_hz, placements);
+namespace {
 
+/// One trial's loop, shared by runTrial and senseAt. One tick (design.md): apply the latched
+/// commands, step the physics, sample the sensors that are due and image the striper's
+/// deflections that are due, tick the colony (its boards run when their clocks say), latch its
+/// commands.
+class TrialLoop {
+ public:
+  TrialLoop(const ScenarioDef& scenario, std::uint64_t seed)
+      : scenario_(scenario),
+        world_(world::loadWorld(scenario.world_file)),
+        robot_(robot::loadRobot(scenario.robot_file)),
+        placements_(stream(seed, "placements")),
+        sim_(world_, robot_, drawStart(scenario.start, placements_), scenario.physics_rate_hz, placements_),
+        clock_(sim_.step_s()),
+        sensors_(sensors::sensorSetFor(scenario), sim_, scenario.unit_seed, stream(seed, "sensor_noise")) {
+    sensors_.schedule(clock_);
+    if (scenario.controller.kind == ControllerKind::Colony) {
+      // The striper only feeds the colony's vision; a script does not look.
+      striper_ = std::make_unique<sensors::LightStriper>(sim_, robot_);
+      brain_.emplace(scenario.controller, stream(seed, "board_clocks"), sensors::calibrateWorkspace(sim_, *striper_));
+    }
+  }
+
+  Simulation& sim() { return sim_; }
+  Scheduler& clock() { return clock_; }
+  sensors::SensorSet& sensors() { return sensors_; }
+  const std::optional<ColonyBrain>& brain() const { return brain_; }
+
+  /// One tick; the health message if the physics went bad.
+  std::optional<std::string> step(std::int64_t step) {
+    if (!brain_) playScript(scenario_.script, next_script_step_, sim_, commands_);
+    sim_.step(commands_);
+    if (auto bad = sim_.health()) return bad;
+    sensors_.update(clock_, step + 1, sim_);  // the world as the step left it
+    if (brain_) {
+      while (striper_->nextDeflectionTime() <= sim_.time_s() + 0.5 * sim_.step_s())
+        brain_->striperLine(striper_->deflect(sim_));
+      commands_ = brain_->tick(sim_.time_s(), sensors_.readings());
+    }
+    return std::nullopt;
+  }
+
+ private:
+  const ScenarioDef& scenario_;
+  world::WorldDef world_;
+  robot::RobotDescription robot_;
+  Rng placements_;
+  Simulation sim_;
+  Scheduler clock_;
+  sensors::SensorSet sensors_;
+  std::optional<ColonyBrain> brain_;
+  std::unique_ptr<sensors::LightStriper> striper_;
+  body::ActuatorCommands commands_;
+  std::size_t next_script_step_ = 0;
+};
+
+}  // namespace
+
+TrialResult runTrial(const ScenarioDef& scenario, std::uint64_t seed, const TrialHooks& hooks) {
+  TrialLoop loop(scenario, seed);
+  Simulation& sim = loop.sim();
   TrialResult result;
   result.scenario = scenario.name;
   result.seed = seed;
-  Scheduler clock(sim.step_s());
-  const int recorder = clock.add("recorder", 1.0 / scenario.trace_rate_hz);
-  const int judge = clock.add("judge", kJudgePeriod_s);
-  // Sampled every tick they are due, though nothing reads them until the controller drives
-  // the body; they only read the world, so the trace (and its digest) does not depend on them.
-  sensors::SensorSet sensors(sensors::sensorSetFor(scenario), sim, scenario.unit_seed, stream(seed, "sensor_noise"));
-  sensors.schedule(clock);
-  if (sink) {
+  const int recorder = loop.clock().add("recorder", 1.0 / scenario.trace_rate_hz);
+  const int judge = loop.clock().add("judge", kJudgePeriod_s);
+  if (hooks.trace) {
     TraceHeader header;
     header.joint_names = sim.body().movableJoints();
     for (const auto& can : sim.world().cans()) header.can_names.push_back(can.name);
-    sink->begin(header);
+    hooks.trace->begin(header);
   }
+  if (hooks.observer) hooks.observer->begin(sim);
   Digest trace_digest;
   Judge judging(scenario, sim);
-  body::ActuatorCommands commands;
-  std::size_t next_step = 0;
   const auto total_steps = static_cast<std::int64_t>(std::llround(scenario.duration_s / sim.step_s()));
+  static const std::vector<InCharge> kScripted;
+  static const std::vector<std::string> kNoModules;
+  static const std::optional<vision::CanReport> kNoCan;
 
   auto finish = [&](Outcome outcome, std::string reason) {
     result.outcome = outcome;
@@ -226,12 +281,12 @@ TrialResult runTrial(const ScenarioDef& scenario, std::uint64_t seed, TraceSink*
   };
 
   for (std::int64_t step = 0;; ++step) {
-    if (clock.due(recorder, step)) {
+    if (loop.clock().due(recorder, step)) {
       const TraceFrame frame = record(sim);
       digest(trace_digest, frame);
-      if (sink) sink->frame(frame);
+      if (hooks.trace) hooks.trace->frame(frame);
     }
-    if (clock.due(judge, step) || step == total_steps) {
+    if (loop.clock().due(judge, step) || step == total_steps) {
       if (auto fell = judging.failure()) return finish(Outcome::Failure, *fell + at(sim.time_s()));
       const auto unmet = judging.unmet();
       if (!unmet && (scenario.stop_on_success || step == total_steps) && !scenario.success.empty())
@@ -241,33 +296,24 @@ TrialResult runTrial(const ScenarioDef& scenario, std::uint64_t seed, TraceSink*
                    ? finish(Outcome::Success, "ran its full duration")
                    : finish(Outcome::Timeout, "the duration ran out: " + *unmet + at(sim.time_s()));
     }
-    playScript(scenario.script, next_step, sim, commands);
-    sim.step(commands);
-    if (auto bad = sim.health()) return finish(Outcome::PhysicsError, *bad + at(sim.time_s()));
-    sensors.update(clock, step + 1, sim);  // the world as the step left it
+    if (auto bad = loop.step(step)) return finish(Outcome::PhysicsError, *bad + at(sim.time_s()));
+    const auto& brain = loop.brain();
+    if (brain && brain->changed() && hooks.control)
+      hooks.control->row({sim.time_s(), brain->inCharge(), brain->active()});
+    if (hooks.observer)
+      hooks.observer->afterStep(sim, {loop.sensors().readings(), brain ? brain->inCharge() : kScripted,
+                                      brain ? brain->active() : kNoModules, brain ? brain->lastCan() : kNoCan});
   }
 }
 
 body::SensorReadings senseAt(const ScenarioDef& scenario, std::uint64_t seed, double at_s) {
-  const world::WorldDef world = world::loadWorld(scenario.world_file);
-  const robot::RobotDescription robot = robot::loadRobot(scenario.robot_file);
-  Rng placements = stream(seed, "placements");
-  const robot::PlanarPose start = drawStart(scenario.start, placements);
-  Simulation sim(world, robot, start, scenario.physics_rate_hz, placements);
-  Scheduler clock(sim.step_s());
-  sensors::SensorSet sensors(sensors::sensorSetFor(scenario), sim, scenario.unit_seed, stream(seed, "sensor_noise"));
-  sensors.schedule(clock);
-  body::ActuatorCommands commands;
-  std::size_t next_step = 0;
-  const auto last_step = static_cast<std::int64_t>(std::llround(at_s / sim.step_s()));
-  for (std::int64_t step = 0; step < last_step; ++step) {
-    playScript(scenario.script, next_step, sim, commands);
-    sim.step(commands);
-    if (auto bad = sim.health()) throw std::runtime_error("the simulation diverged: " + *bad + at(sim.time_s()));
-    sensors.update(clock, step + 1, sim);
-  }
-  sensors.sampleAll(sim);
-  return sensors.readings();
+  TrialLoop loop(scenario, seed);
+  const auto last_step = static_cast<std::int64_t>(std::llround(at_s / loop.sim().step_s()));
+  for (std::int64_t step = 0; step < last_step; ++step)
+    if (auto bad = loop.step(step))
+      throw std::runtime_error("the simulation diverged: " + *bad + at(loop.sim().time_s()));
+  loop.sensors().sampleAll(loop.sim());
+  return loop.sensors().readings();
 }
 
 }  // namespace herbert

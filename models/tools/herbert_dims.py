@@ -45,7 +45,11 @@ JAW_DEPTH = 0.05
 JAW_THICKNESS = 0.012
 JAW_TRAVEL = 4.25 * INCH / 2               # each jaw; separation 0 to 108 mm
 FINGER_BEAM_HEIGHT = 1 * INCH              # 3.2: "roughly 1 inch up from the tips"
-HAND_IR_POS = (0.05, 0.06, -0.04)          # leading edge of the hand, left sensor (right mirrors)
+# Crossed IRs (3.2): at the hand's leading edge, one at each side (left here, right mirrors).
+# The height is chosen, with the heads on top of the hand plate at its front corners, so that
+# their side fields cross over the centreline with the fingertips about 1" above a table
+# (figure 3-5; tests/sensors/hand_sensors_test.cpp): 134 mm above the fingertips.
+HAND_IR_POS = (0.05, 0.06, -0.0025)
 HAND_IR_INWARD = math.radians(45)          # 3.2
 HAND_IR_DOWN = math.radians(30)            # 3.2
 

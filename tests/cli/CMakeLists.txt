@@ -10,3 +10,10 @@ target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cli_tests PRIVATE HERBERT_CLI="$<TARGET_FILE:herbert>")
 add_dependencies(cli_tests herbert)
+
+# `herbert run --video` and `herbert plot`, through the built binary; PNGs read back with cairo.
+herbert_test(video_plot_tests cli video_plot_test.cpp run_herbert.cpp)
+target_link_libraries(video_plot_tests PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+target_include_directories(video_plot_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(video_plot_tests PRIVATE HERBERT_CLI="$<TARGET_FILE:herbert>")
+add_dependencies(video_plot_tests herbert)

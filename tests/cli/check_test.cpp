@@ -43,6 +43,9 @@ const BrokenFile kBrokenFiles[] = {
     {"scenario_region_swapped.yaml", 6},
     {"scenario_unknown_sensor.yaml", 9},   // ir_bottom_16: the bottom ring is 00..15
     {"scenario_negative_range.yaml", 7},
+    {"scenario_unknown_level.yaml", 9},
+    {"scenario_script_and_colony.yaml", 10},  // the script's first step
+    {"scenario_unknown_wire.yaml", 8},
     {"world_unknown_key.yaml", 11},
     {"world_negative_size.yaml", 14},
     {"world_unknown_material.yaml", 7},

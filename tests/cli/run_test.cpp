@@ -62,6 +62,25 @@ TEST(Run, SmokeIsBitIdenticalAcrossProcesses) {
   EXPECT_FALSE(fs::exists(dir / "a" / "trace.csv.partial"));
 }
 
+TEST(Run, TheColonysWhoIsInChargeTraceIsWrittenAndRepeatsAcrossProcesses) {
+  // The Grip closed loop (tests/data/colony/grip.yaml): board clocks are drawn from the seed, so
+  // the same seed gives the same control.csv byte for byte, and the scripted smoke trial writes
+  // the header alone.
+  ScratchDir dir;
+  for (const char* out : {"a", "b"}) {
+    const auto run = runHerbert({"run", "tests/data/colony/grip.yaml", "--out", (dir / out).string()});
+    ASSERT_EQ(run.status, 0) << run.err;
+  }
+  const std::string control = readFile(dir / "a" / "control.csv");
+  EXPECT_EQ(control.substr(0, control.find('\n')), "time_s,fingers_open,fingers_close,arm,translate,rotate,active");
+  EXPECT_NE(control.find(",GRAB,GRAB,"), std::string::npos) << control;  // GRAB drives both finger wires
+  EXPECT_TRUE(control == readFile(dir / "b" / "control.csv")) << "control.csv differs between two runs";
+  EXPECT_EQ(readJson(dir / "a" / "result.json")["trace_digest"], readJson(dir / "b" / "result.json")["trace_digest"]);
+  const auto smoke = runHerbert({"run", "scenarios/smoke.yaml", "--out", (dir / "smoke").string()});
+  ASSERT_EQ(smoke.status, 0) << smoke.err;
+  EXPECT_EQ(readFile(dir / "smoke" / "control.csv"), "time_s,active\n");
+}
+
 TEST(Run, DrawnStartDependsOnTheSeedOnly) {
   ScratchDir dir;
   const auto startFor = [&](const std::string& seed, const std::string& out) {

@@ -31,7 +31,7 @@ TEST(Sense, BadInputExitsTwoNamingFileAndLine) {
   const auto run = runHerbert({"sense", bad});
   EXPECT_EQ(run.status, 2);
   EXPECT_TRUE(run.err.starts_with(bad + ":9: ")) << run.err;
-  EXPECT_EQ(runHerbert({"sense", "scenarios/office.yaml", "--at", "1000"}).status, 2);  // beyond its 45 s
+  EXPECT_EQ(runHerbert({"sense", "scenarios/office.yaml", "--at", "1000"}).status, 2);  // beyond its 120 s
   EXPECT_EQ(runHerbert({"sense", "scenarios/office.yaml", "--at", "-1"}).status, 2);
 }
 

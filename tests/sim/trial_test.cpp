@@ -15,8 +15,8 @@ TEST(Trial, SmokeScriptPicksUpTheCanFromTheBench) {
   EXPECT_LT(r.sim_time_s, scenario.duration_s);  // stops as soon as the can is held
 }
 
-TEST(Trial, DefaultOfficeScenarioFetchesTheBenchCan) {
-  const auto scenario = scenario::loadScenario(test::sourcePath("scenarios/office.yaml"));
+TEST(Trial, ScriptedOfficeScenarioFetchesTheBenchCan) {
+  const auto scenario = scenario::loadScenario(test::sourcePath("scenarios/office-scripted.yaml"));
   const TrialResult r = runTrial(scenario, scenario.seed);
   EXPECT_EQ(r.outcome, Outcome::Success) << r.reason;
 }

@@ -1,8 +1,9 @@
 // striper_bench: the cost of one light-striper sweep and the simulator's real-time factor with
 // the striper on and off (shared/design.md: speed is measured, not asserted). Not a test.
 //   striper_bench [simulated seconds, default 11]
-// Scenes: Herbert before a can on a bench, standing still (the views are rendered once and
-// reused) and turning in place (every deflection renders again).
+// Scenes: Herbert before a can on a bench, standing still, turning in place, and driving (backward,
+// away from the bench, so the scene stays in view). The views are rendered again only when
+// something moves relative to the camera, at most once per StriperDef::views_interval_deflections.
 
 #include <chrono>
 #include <cstdio>
@@ -22,16 +23,22 @@ struct Run {
   long scan_only = 0;
   long sweeps = 0;
   long renders = 0;
+  double construction_s = 0;  ///< making the LightStriper (context, shaders, meshes)
 };
 
-Run run(const world::WorldDef& w, double seconds, bool striper_on, body::BaseDrive rotate) {
+Run run(const world::WorldDef& w, double seconds, bool striper_on, body::BaseDrive translate, body::BaseDrive rotate) {
   test::Rig rig(w);
   std::unique_ptr<sensors::LightStriper> striper;
-  if (striper_on) striper = std::make_unique<sensors::LightStriper>(*rig.sim, test::herbertUrdf());
+  Run out;
+  if (striper_on) {
+    const auto t0 = Clock::now();
+    striper = std::make_unique<sensors::LightStriper>(*rig.sim, test::herbertUrdf());
+    out.construction_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
   vision::LovpChain chain;
   body::ActuatorCommands commands;
+  commands.translate = translate;
   commands.rotate = rotate;
-  Run out;
   const auto start = Clock::now();
   while (rig.sim->time_s() < seconds) {
     if (striper && rig.sim->time_s() + 0.5 * rig.sim->step_s() >= striper->nextDeflectionTime()) {
@@ -62,16 +69,22 @@ int main(int argc, char** argv) {
   test::addBench(w, "bench", test::fromCamera(1.2, 0.0), 0.0);
   test::addCanOf(w, "can", {at.x(), at.y(), test::kBenchHeight}, test::kAluminium);
   test::addBoxOf(w, "wall", {3.0, 0.0, 1.2}, {0.1, 6.0, 2.4}, test::kWhitePaper);
-  for (const auto& [name, rotate] : {std::pair{"still", body::BaseDrive::Hold}, std::pair{"turning", body::BaseDrive::Increase}}) {
-    const Run off = run(w, seconds, false, rotate);
-    const Run on = run(w, seconds, true, rotate);
+  struct Motion {
+    const char* name;
+    body::BaseDrive translate, rotate;
+  };
+  using body::BaseDrive;
+  for (const Motion& m : {Motion{"still", BaseDrive::Hold, BaseDrive::Hold}, Motion{"turning", BaseDrive::Hold, BaseDrive::Increase},
+                          Motion{"driving", BaseDrive::Decrease, BaseDrive::Hold}}) {
+    const Run off = run(w, seconds, false, m.translate, m.rotate);
+    const Run on = run(w, seconds, true, m.translate, m.rotate);
     const double per_sweep_ms = 1000 * on.striper_s / static_cast<double>(std::max<long>(on.sweeps, 1));
     const double rendered = static_cast<double>(vision::kDeflections * on.sweeps - on.scan_only);
     std::printf("%-8s %5.1f s simulated: striper off %6.1fx real time, on %6.1fx; %.1f ms per sweep; "
-                "%ld of %ld deflections rendered again (%.2f ms each), the rest %.2f ms each\n",
-                name, seconds, seconds / off.wall_s, seconds / on.wall_s, per_sweep_ms, on.renders,
+                "%ld of %ld deflections rendered again (%.2f ms each), the rest %.2f ms each; made in %.0f ms\n",
+                m.name, seconds, seconds / off.wall_s, seconds / on.wall_s, per_sweep_ms, on.renders,
                 vision::kDeflections * on.sweeps, 1000 * (on.striper_s - on.scan_only_s) / std::max(rendered, 1.0),
-                1000 * on.scan_only_s / static_cast<double>(std::max<long>(on.scan_only, 1)));
+                1000 * on.scan_only_s / static_cast<double>(std::max<long>(on.scan_only, 1)), 1000 * on.construction_s);
   }
   return 0;
 }

@@ -2,8 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 #include "striper_rig.hpp"
@@ -15,8 +16,8 @@ using vision::kDeflections;
 using vision::kNoReturn;
 using vision::kScanLines;
 constexpr double kDeg = std::numbers::pi / 180;
-/// Placements of the 16 in the parked arm's clear region where the can must be found.
-constexpr int kMinFoundClear = 14;
+/// Placements of the coverage grid's 35 at which the can must be reported (see the test).
+constexpr int kMinReported = 23;
 
 /// Scene instance index of a part or can by name.
 int instanceOf(const sensors::LightStriper& striper, const std::string& name) {
@@ -44,23 +45,42 @@ int readingsOf(const sensors::StriperSweep& sweep, int instance) {
   return n;
 }
 
-// Figure 4-11 and 4.4: a can on a bench within 30 degrees of the heading and up to 6 ft away is
-// found. Grid of 5 ranges x 5 bearings from the camera (to 25 degrees: at 30 a can is cut by the
-// image's edge). A found can is one whose reported bottom, triangulated back through its sheet
-// (figure 4-12), lies within 0.1 m of the can's near foot: so image x grows with the bearing
-// and the disparity, read at its deflection, with the nearness. Deterministic: no odds.
+// Figure 4-11, 4.1 and 4.4: a can on a bench 0.5 to 1.8 m (6 ft) away and within 30 degrees of
+// the heading is reported. Grid: 5 ranges x 7 bearings from the camera, the bearings spread to
+// where the whole can lies within 30 degrees (its centre 30 degrees less its half-width: 3.8
+// degrees at 0.5 m, 1.1 at 1.8 m; a can straddling the field's edge has no second side).
+// Reported: the LOVPs' can bottom (x, y) lies on the can's own readings (within their columns,
+// on their lines or the one below). Along each range x grows with the bearing; along each
+// bearing the range the report's disparity stands for on its deflection (figure 4-12, z(A, s))
+// grows with the can's, and lies within 0.1 m of its near foot's (chosen: the bottom line's sheet
+// meets the can up to a deflection, 1.9 degrees, above its foot). Deterministic: no odds.
 //
-// The issue asks for 95% of the whole grid; today's sensor does not reach it (the log prints
-// every placement): the parked arm's upper bar crosses the right of the camera's view at the
-// benches' height, and at 1.8 m a can is two deflections tall and its limbs fall below the
-// threshold. Asserted here: the region the arm leaves clear, bearings -25 to +12.5 degrees out
-// to 1.4 m, where 14 of 16 must be found (15 are, one of them misplaced).
+// The issue asks for 95% (34 of 35); the simulator reaches 23 (66%), asserted here so that it
+// cannot slip. The misses (the log prints every placement):
+// - right of the heading, from about 18 degrees at 0.8 m and beyond (7): the parked arm's bars
+//   hide the can from the camera or the laser's sheet from the can (the elbow, 0.74 m out and
+//   level with the camera, crosses the view at bench height). Parking the hand at 0.85 m lifts
+//   the elbow clear and finds 31, but moves AT-HOME under four sim tests (robot body, grasp,
+//   scripted fetches), so it is left for the arm's owners;
+// - at 0.5 m right of the heading (2): the can's right side touches the bench top's own
+//   returns, so the LOVPs, which part objects only where they are not 4-connected (4.2), find
+//   no right side (the camera's 20-degree look down leans verticals right of centre against the
+//   scan lines, undoing the tipped lines' isolation band of figure 4-7);
+// - 1.8 m dead ahead (1): the can is 1.8 deflections tall and its second stripe, cut at the
+//   limbs by the bench top, is narrower than the 6 px the LOVPs keep;
+// - at 0.8 m, 18 degrees either side (2): another candidate wins, on the arm's side of the image.
 TEST(StriperCanFinding, CanOnBenchIsReportedAcrossTheCoverage) {
-  const double ranges[] = {0.5, 0.8, 1.1, 1.4, 1.8};
-  const double bearings[] = {-25 * kDeg, -12.5 * kDeg, 0.0, 12.5 * kDeg, 25 * kDeg};
-  int found = 0, found_clear = 0, clear = 0;
-  for (const double range : ranges)
-    for (const double bearing : bearings) {
+  constexpr double kCanRadius = 0.033;
+  const double ranges[] = {0.5, 0.825, 1.15, 1.475, 1.8};
+  constexpr int kBearings = 7;
+  int reported = 0, placements = 0;
+  // Per range and bearing: x of a report on the can, or -1, and the range it triangulates to.
+  std::array<std::array<int, kBearings>, 5> x_of{};
+  std::array<std::array<double, kBearings>, 5> range_of{};
+  for (std::size_t ri = 0; ri < std::size(ranges); ++ri)
+    for (int k = 0; k < kBearings; ++k) {
+      const double range = ranges[ri], edge = 30 * kDeg - std::asin(kCanRadius / range);
+      const double bearing = -edge + 2 * edge * k / (kBearings - 1);
       const world::WorldDef w = canOnBench(range, bearing);
       Rig rig(w);
       sensors::LightStriper striper(*rig.sim, herbertUrdf());
@@ -68,21 +88,44 @@ TEST(StriperCanFinding, CanOnBenchIsReportedAcrossTheCoverage) {
       vision::CanReport report;
       for (int row = 0; row < kDeflections; ++row)
         if (auto r = chain.push(striper.deflect(*rig.sim))) report = *r;
-      double miss = std::numeric_limits<double>::infinity();
-      if (report.seen) {
-        const auto bottom = striper.triangulate(*rig.sim, report.y, report.x, report.disparity);
-        ASSERT_TRUE(bottom.has_value());
-        miss = (bottom->head<2>() - fromCamera(range - 0.033, bearing)).norm();  // the can's near foot
+      const sensors::StriperSweep& sweep = *striper.lastSweep();
+      const int can = instanceOf(striper, "can");
+      int top = kDeflections, bottom = -1, left = kScanLines, right = -1;
+      for (int row = 0; row < kDeflections; ++row)
+        for (int x = 0; x < kScanLines; ++x)
+          if (sweep.object[static_cast<std::size_t>(row)][static_cast<std::size_t>(x)] == can) {
+            top = std::min(top, row);
+            bottom = std::max(bottom, row);
+            left = std::min(left, x);
+            right = std::max(right, x);
+          }
+      const bool on_can = report.seen && report.y >= top && report.y <= bottom + 1 && report.x >= left && report.x <= right;
+      ++placements;
+      reported += on_can;
+      x_of[ri][static_cast<std::size_t>(k)] = on_can ? report.x : -1;
+      const auto at = on_can ? striper.triangulate(*rig.sim, report.y, report.x, report.disparity) : std::nullopt;
+      range_of[ri][static_cast<std::size_t>(k)] = at ? (at->head<2>() - cameraFloorPoint()).norm() : -1;
+      if (at) {
+        EXPECT_NEAR(range_of[ri][static_cast<std::size_t>(k)], range - kCanRadius, 0.1) << "bearing " << bearing / kDeg;
       }
-      const bool in_clear = range <= 1.4 && bearing <= 12.5 * kDeg;
-      clear += in_clear;
-      found += miss < 0.1;
-      found_clear += in_clear && miss < 0.1;
-      std::printf("range %.1f m, bearing %+5.1f deg: %s (%d, %d, %d), %.2f m off\n", range, bearing / kDeg,
-                  report.seen ? "can" : "none", report.x, report.y, report.disparity, miss);
+      std::printf("range %.3f m, bearing %+5.1f deg: %s (%d, %d, %d), triangulated %.2f m\n", range, bearing / kDeg,
+                  on_can ? "can" : report.seen ? "elsewhere" : "none", report.x, report.y, report.disparity,
+                  range_of[ri][static_cast<std::size_t>(k)]);
     }
-  std::printf("cans found at %d of 25 placements, %d of %d in the arm's clear region\n", found, found_clear, clear);
-  EXPECT_GE(found_clear, kMinFoundClear) << found_clear << " of " << clear;
+  std::printf("can reported at %d of %d placements\n", reported, placements);
+  EXPECT_GE(reported, kMinReported) << reported << " of " << placements;
+  for (std::size_t ri = 0; ri < std::size(ranges); ++ri)
+    for (std::size_t k = 0; k < kBearings; ++k)
+      for (std::size_t k2 = k + 1; k2 < kBearings; ++k2)
+        if (x_of[ri][k] >= 0 && x_of[ri][k2] >= 0) {
+          EXPECT_LT(x_of[ri][k], x_of[ri][k2]) << "range " << ranges[ri];
+        }
+  for (std::size_t k = 0; k < kBearings; ++k)
+    for (std::size_t ri = 0; ri < std::size(ranges); ++ri)
+      for (std::size_t ri2 = ri + 1; ri2 < std::size(ranges); ++ri2)
+        if (range_of[ri][k] >= 0 && range_of[ri2][k] >= 0) {
+          EXPECT_LT(range_of[ri][k], range_of[ri2][k]) << "bearing " << k;
+        }
 }
 
 // Figure 4-7: the camera sits left of the laser, so a vertical edge's shadow shows on the left
@@ -227,6 +270,54 @@ TEST(StriperDeterminism, SameSceneTwiceGivesIdenticalImages) {
   const SweepResult a = sweepOnce(w), b = sweepOnce(w);
   EXPECT_EQ(a.sweep.image.disparity, b.sweep.image.disparity);
   EXPECT_EQ(a.sweep.object, b.sweep.object);
+}
+
+// Each deflection belongs to its own time (issue 4): rendering the views at most once per
+// views_interval_deflections and carrying the rendered points along with their objects gives,
+// while Herbert turns or drives before a can on a bench and a wall, nearly the image that
+// rendering afresh at every deflection gives. Over 3 sweeps per motion, of the returns in
+// either image at least 90% (chosen; measured 95% turning, 96% driving) are in both within a
+// pixel of disparity. No reading moves by more: the rest are returns and gaps trading places
+// where the brightness is at the threshold (4.2's "narrow spikes") and the two renders sample
+// the surface at points a fraction of a pixel apart, or where an edge hid or bared something.
+TEST(StriperTiming, RenderingOncePerIntervalMatchesRenderingEveryDeflection) {
+  world::WorldDef w = canOnBench(1.0, 5 * kDeg);
+  addBoxOf(w, "wall", {3.0, 0.0, 1.2}, {0.1, 6.0, 2.4}, kWhitePaper);
+  sensors::StriperDef every;
+  every.views_interval_deflections = 1;
+  every.motion_tolerance_m = 0;
+  every.motion_tolerance_rad = 0;
+  for (const auto& [translate, rotate] : {std::pair{body::BaseDrive::Hold, body::BaseDrive::Increase},
+                                          std::pair{body::BaseDrive::Decrease, body::BaseDrive::Hold}}) {
+    Rig rig(w);
+    sensors::LightStriper interval(*rig.sim, herbertUrdf()), fresh(*rig.sim, herbertUrdf(), every);
+    body::ActuatorCommands commands;
+    commands.translate = translate;
+    commands.rotate = rotate;
+    int returns = 0, agree = 0, moved = 0;
+    while (!interval.lastSweep() || interval.lastSweep()->image.sweep < 3) {
+      if (rig.sim->time_s() + 0.5 * rig.sim->step_s() < interval.nextDeflectionTime()) {
+        rig.sim->step(commands);
+        continue;
+      }
+      const vision::DisparityLine a = interval.deflect(*rig.sim), b = fresh.deflect(*rig.sim);
+      if (a.sweep == 0) continue;  // the base is still gathering speed
+      for (int x = 0; x < kScanLines; ++x) {
+        const int da = a.disparity[static_cast<std::size_t>(x)], db = b.disparity[static_cast<std::size_t>(x)];
+        if (da == kNoReturn && db == kNoReturn) continue;
+        ++returns;
+        agree += da != kNoReturn && db != kNoReturn && std::abs(da - db) <= 1;
+        moved += da != kNoReturn && db != kNoReturn && std::abs(da - db) > 1;
+      }
+    }
+    std::printf("%s: %d of %d returns agree, %d moved; %ld renders against %ld\n",
+                rotate == body::BaseDrive::Hold ? "driving" : "turning", agree, returns, moved, interval.renders(),
+                fresh.renders());
+    EXPECT_GE(agree, 0.9 * returns);
+    EXPECT_EQ(moved, 0);
+    // 4 sweeps of 32 deflections: one render per 4, and the first.
+    EXPECT_LE(interval.renders(), 4 * kDeflections / sensors::StriperDef{}.views_interval_deflections + 1);
+  }
 }
 
 }  // namespace

@@ -127,7 +127,7 @@ TEST_F(Behaviors, AlignEmitsABriefRotationPulsePerScanTowardTheCan) {
 }
 
 TEST_F(Behaviors, ApproachAdvancesOrRetreatsByThePerRowDisparityWindow) {
-  // Row 10's window: far 116, near 180 (kApproachTable). Disparity 60: beyond the workspace.
+  // Row 10's window: far 116, near 180 (testStriper()). Disparity 60: beyond the workspace.
   const Window far = hold({}, kScanPeriod_ns, can(128, 10, 60));
   EXPECT_EQ(said("APPROACH.translate", far), "increase");
   EXPECT_NEAR(static_cast<double>(*last("APPROACH.translate", far) - *first("APPROACH.translate", far)),

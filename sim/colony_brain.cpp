@@ -1,0 +1,58 @@
+#include "sim/colony_brain.hpp"
+
+#include "controller/herbert_wiring.hpp"
+
+namespace herbert {
+
+ColonyBrain::ColonyBrain(const scenario::ControllerDef& def, std::mt19937_64 board_clocks,
+                         const controller::StriperCalibration& striper)
+    : clocks_(board_clocks),
+      colony_(std::make_unique<controller::Colony>(controller::herbertWiring(striper), clocks_)),
+      adapter_(*colony_) {
+  for (const auto& name : def.boards_off) colony_->setBoardOn(colony_->board(name), false);
+  for (const auto& name : def.levels_off) colony_->setLevelOn(colony_->level(name), false);
+  for (const auto& name : def.failed_wires) colony_->setWireFailed(colony_->wire(name), true);
+  // The resource each drive wire commands; a split bundle's halves say which half.
+  for (const auto& drive : colony_->wiring().drives) {
+    const std::string resource(controller::toString(drive.resource));
+    if (drive.wires.size() == 1) {
+      wire_names_.push_back(resource);
+      continue;
+    }
+    const bool fingers = drive.resource == controller::Resource::Fingers;
+    wire_names_.push_back(resource + (fingers ? "_open" : "_left"));
+    wire_names_.push_back(resource + (fingers ? "_close" : "_right"));
+  }
+}
+
+void ColonyBrain::striperLine(const vision::DisparityLine& line) {
+  if (auto packet = adapter_.striperLine(line)) pending_.push_back(*packet);
+}
+
+body::ActuatorCommands ColonyBrain::tick(double time_s, const body::SensorReadings& readings) {
+  const controller::TimeNs now_ns = controller::fromSeconds(time_s);
+  std::vector<controller::SensorPacket> packets = adapter_.packets(readings, now_ns);
+  packets.insert(packets.end(), pending_.begin(), pending_.end());
+  pending_.clear();
+  controller::TickResult result = colony_->tick(now_ns, packets);
+  record(result.trace);
+  return result.commands;
+}
+
+void ColonyBrain::record(const controller::Trace& trace) {
+  // Names are built only when something changed: most ticks run no board.
+  changed_ = trace.active != last_.active || trace.winners.size() != last_.winners.size();
+  for (std::size_t i = 0; !changed_ && i < trace.winners.size(); ++i)
+    changed_ = trace.winners[i].module != last_.winners[i].module;
+  last_ = trace;
+  if (!changed_) return;
+  in_charge_.clear();
+  for (std::size_t i = 0; i < trace.winners.size(); ++i) {
+    const auto& w = trace.winners[i];
+    in_charge_.push_back({wire_names_[i], w.module ? std::string(colony_->name(*w.module)) : std::string()});
+  }
+  active_.clear();
+  for (auto m : trace.active) active_.emplace_back(colony_->name(m));
+}
+
+}  // namespace herbert
