@@ -10,6 +10,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "cli/png_canvas.hpp"
 #include "controller/arm_space.hpp"
 
 namespace herbert::cli {
@@ -27,22 +28,6 @@ constexpr double kPlanCeiling_m = 1.3;
 constexpr double kPlanSize_px = 900;
 constexpr double kArmScale_px_per_m = 550;
 constexpr double kMargin_px = 40, kTitle_px = 50;
-
-struct Canvas {
-  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface;
-  std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr;
-  Canvas(int w, int h)
-      : surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h), cairo_surface_destroy),
-        cr(cairo_create(surface.get()), cairo_destroy) {
-    cairo_set_source_rgb(cr.get(), 1, 1, 1);
-    cairo_paint(cr.get());
-  }
-  cairo_t* operator*() const { return cr.get(); }
-  void write(const fs::path& path) const {
-    if (cairo_surface_write_to_png(surface.get(), path.string().c_str()) != CAIRO_STATUS_SUCCESS)
-      throw std::runtime_error(path.string() + ": cannot be written");
-  }
-};
 
 void text(cairo_t* cr, double x, double y, const std::string& s, double size = 13) {
   cairo_set_source_rgb(cr, 0, 0, 0);
@@ -113,7 +98,7 @@ void plotBasePath(const world::WorldDef& world, const RunTrace& trace, const std
   const double scale = kPlanSize_px / bounds.sizes().maxCoeff();
   const int w = static_cast<int>(bounds.sizes().x() * scale + 2 * kMargin_px);
   const int h = static_cast<int>(bounds.sizes().y() * scale + 2 * kMargin_px + kTitle_px);
-  Canvas canvas(w, h);
+  PngCanvas canvas(w, h);
   cairo_t* cr = *canvas;
   const auto px = [&](double x, double y) {
     return Point{kMargin_px + (x - bounds.min().x()) * scale, kTitle_px + kMargin_px + (bounds.max().y() - y) * scale};
@@ -211,7 +196,7 @@ void plotFingertipPath(const arm::ArmGeometry& arm, const RunTrace& trace, const
   const double s = kArmScale_px_per_m;
   const int w = static_cast<int>(bounds.sizes().x() * s + 2 * kMargin_px);
   const int h = static_cast<int>(bounds.sizes().y() * s + 2 * kMargin_px + kTitle_px);
-  Canvas canvas(w, h);
+  PngCanvas canvas(w, h);
   cairo_t* cr = *canvas;
   const auto px = [&](double x, double z) {
     return Point{kMargin_px + (x - bounds.min().x()) * s, kTitle_px + kMargin_px + (bounds.max().y() - z) * s};
@@ -286,7 +271,7 @@ void plotTimeline(const ControlTimeline& control, double end_s, const std::strin
   const double legend_rows = std::ceil(static_cast<double>(modules.size()) / per_line);
   const double axis_y = kTitle_px + kMargin_px + kRow_px * static_cast<double>(std::max<std::size_t>(control.wires.size(), 1));
   const int h = static_cast<int>(axis_y + 40 + legend_rows * 20 + kMargin_px);
-  Canvas canvas(static_cast<int>(kWidth_px), h);
+  PngCanvas canvas(static_cast<int>(kWidth_px), h);
   cairo_t* cr = *canvas;
   const auto paint = [&](std::size_t index) {
     const auto& c = kPalette[index % kPalette.size()];

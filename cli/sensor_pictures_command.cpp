@@ -9,6 +9,7 @@
 #include <memory>
 #include <numbers>
 
+#include "cli/png_canvas.hpp"
 #include "cli/exit_status.hpp"
 #include "sensors/sensor_faults.hpp"
 #include "sensors/sensor_maps.hpp"
@@ -29,22 +30,6 @@ constexpr double kFoot_m = 0.3048;
 /// Grab zone of the fingers, 1.5" wide (3.2, figure 3-5).
 constexpr double kGrabZone_m = 1.5 * 0.0254;
 
-struct Surface {
-  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface;
-  std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr;
-  Surface(int w, int h)
-      : surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h), cairo_surface_destroy),
-        cr(cairo_create(surface.get()), cairo_destroy) {
-    cairo_set_source_rgb(cr.get(), 1, 1, 1);
-    cairo_paint(cr.get());
-  }
-  cairo_t* operator*() const { return cr.get(); }
-  void write(const fs::path& path) const {
-    if (cairo_surface_write_to_png(surface.get(), path.string().c_str()) != CAIRO_STATUS_SUCCESS)
-      throw std::runtime_error("cannot write " + path.string());
-  }
-};
-
 void text(cairo_t* cr, double x, double y, const std::string& s, double size = 13) {
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
@@ -59,7 +44,7 @@ void text(cairo_t* cr, double x, double y, const std::string& s, double size = 1
 void ringPerimeter(const sensors::SensorGeometry& g, std::uint64_t unit_seed, const fs::path& out) {
   constexpr int kSize = 640;
   constexpr double kScale = 240.0;  // px per m
-  Surface s(kSize, kSize);
+  PngCanvas s(kSize, kSize);
   cairo_t* cr = *s;
   const double cx = kSize / 2.0, cy = kSize / 2.0 + 20;
   const auto px = [&](const Eigen::Vector3d& p) { return std::pair{cx - p.y() * kScale, cy - p.x() * kScale}; };
@@ -135,7 +120,7 @@ void crossedIr(const sensors::SensorGeometry& g, const fs::path& out) {
   constexpr double kStep_m = 0.0025, kScale = 1350.0, kSpan_m = 0.20, kBehind_m = 0.05;
   constexpr int kPanels = static_cast<int>(sensors::kFigure3_5Heights_m.size());
   const int panel = static_cast<int>(kSpan_m * kScale) + 20;
-  Surface s(panel * kPanels + 20, panel + 105);
+  PngCanvas s(panel * kPanels + 20, panel + 105);
   cairo_t* cr = *s;
   for (int k = 0; k < kPanels; ++k) {
     const double height = sensors::kFigure3_5Heights_m[k];
@@ -196,7 +181,7 @@ void compassNorth(const world::WorldDef& world, const sensors::SensorGeometry& g
   }
   const int w = static_cast<int>((hi.x() - lo.x()) * kScale + 2 * kMargin);
   const int h = static_cast<int>((hi.y() - lo.y()) * kScale + 2 * kMargin + 40);
-  Surface s(w, h);
+  PngCanvas s(w, h);
   cairo_t* cr = *s;
   const auto px = [&](double x, double y) { return std::pair{kMargin + (x - lo.x()) * kScale, h - kMargin - (y - lo.y()) * kScale}; };
   cairo_set_source_rgb(cr, 0.7, 0.7, 0.7);
