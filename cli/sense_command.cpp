@@ -7,6 +7,7 @@
 #include "cli/exit_status.hpp"
 #include "cli/seed_option.hpp"
 #include "cli/striper_command.hpp"
+#include "sim/trial_loop.hpp"
 #include "sim/input_error.hpp"
 #include "sim/robot_description.hpp"
 #include "sim/scenario_def.hpp"
@@ -89,7 +90,8 @@ CLI::App* addSenseCommand(CLI::App& app, SenseOptions& options) {
   addSeedOption(*sense, options.seed);
   sense->add_option("--at", options.at_s, "Simulated time, s (default 0: the start)")->check(CLI::NonNegativeNumber);
   sense->footer(
-      "Runs the scenario's script up to the time asked (no end conditions), then reads every sensor. "
+      "Runs the scenario (its colony or its script) up to the time asked (no end conditions), then reads every "
+      "sensor; `striper` is the last light-striper sweep that has ended (null before the first, at 1.07 s). "
       "Exit status: 0 printed, 2 bad input or usage (a time beyond the scenario's duration too), 1 internal error.");
   return sense;
 }
@@ -105,11 +107,14 @@ int senseScenario(const SenseOptions& options) {
                        "--at " + std::to_string(options.at_s) + " s is beyond the scenario's duration_s of " +
                            std::to_string(def.duration_s) + " s");
     const std::uint64_t seed = options.seed.value_or(def.seed);
-    nlohmann::json out = toJson(senseAt(def, seed, options.at_s));
-    // The striper sweep ending at the same instant, from a run of its own (the same seed gives
-    // the same world, so both see one trial).
-    const StriperSnapshot snap = striperSnapshot(options.scenario_file, seed, options.at_s);
-    out["striper"] = striperJson(snap.sweep.image, snap.report);
+    // The trial as `herbert run` steps it, with the striper on even for a script (it only looks).
+    TrialLoop loop(def, seed, TrialLoop::Striper::Always);
+    loop.runTo(options.at_s);
+    loop.sensors().sampleAll(loop.sim());
+    nlohmann::json out = toJson(loop.sensors().readings());
+    // The last sweep that has ended (none in the first 1.07 s).
+    const auto& sweep = loop.striper()->lastSweep();
+    out["striper"] = sweep && loop.lastCan() ? striperJson(sweep->image, *loop.lastCan()) : nlohmann::json(nullptr);
     std::cout << out.dump(2) << '\n';
   } catch (const InputError& e) {
     std::cerr << e.what() << '\n';

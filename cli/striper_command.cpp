@@ -11,6 +11,7 @@
 #include "sim/scenario_def.hpp"
 #include "sim/simulation.hpp"
 #include "sim/trial.hpp"
+#include "sim/trial_loop.hpp"
 #include "sim/world_def.hpp"
 
 namespace herbert::cli {
@@ -44,7 +45,7 @@ CLI::App* addStriperImageCommand(CLI::App& app, StriperImageOptions& options) {
   CLI::App* cmd = app.add_subcommand("striper-image", "Draw one light-striper sweep and the cans the LOVPs find (PNG)");
   cmd->add_option("SCENARIO", options.scenario_file, "Scenario file (scenarios/*.yaml)")->required();
   addSeedOption(*cmd, options.seed);
-  cmd->add_option("--at", options.at_s, "Simulated time (s) at which the sweep ends")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--at", options.at_s, "Simulated time (s): the picture is of the last sweep that has ended by then (default 1.1, the first)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", options.out_file, "PNG file to write")->required();
   cmd->footer("Panels: camera view | disparity (fig 4-6) / binary, tops blue, sides red | chosen can green (figs 4-10, 4-11).");
   return cmd;
@@ -52,29 +53,23 @@ CLI::App* addStriperImageCommand(CLI::App& app, StriperImageOptions& options) {
 
 StriperSnapshot striperSnapshot(const std::string& scenario_file, std::optional<std::uint64_t> seed, double at_s) {
   const scenario::ScenarioDef def = scenario::loadScenario(scenario_file);
-  const world::WorldDef world = world::loadWorld(def.world_file);
-  const robot::RobotDescription robot = robot::loadRobot(def.robot_file);
-  Rng placements = stream(seed.value_or(def.seed), "placements");
-  Simulation sim(world, robot, drawStart(def.start, placements), def.physics_rate_hz, placements);
-  sensors::StriperDef striper_def;
-  striper_def.phase_s = std::max(0.0, at_s - striper_def.sweep_period_s * (kDeflections - 1) / kDeflections);
-  sensors::LightStriper striper(sim, robot, striper_def);
-  vision::LovpChain chain;
+  TrialLoop loop(def, seed.value_or(def.seed), TrialLoop::Striper::Always);
+  loop.runTo(at_s);
+  sensors::LightStriper& striper = *loop.striper();
+  if (!striper.lastSweep() || !loop.lastCan())
+    throw InputError(def.file, 0,
+                     "no light-striper sweep has ended by t=" + std::to_string(at_s) + " s (the first ends at " +
+                         std::to_string(firstSweepEnd_s(striper.def())) + " s)");
   StriperSnapshot snap;
-  body::ActuatorCommands commands;
-  std::size_t next_step = 0;
-  while (!striper.lastSweep()) {
-    if (sim.time_s() + 0.5 * sim.step_s() >= striper.nextDeflectionTime()) {
-      if (auto report = chain.push(striper.deflect(sim))) snap.report = std::move(*report);
-      continue;
-    }
-    playScript(def.script, next_step, sim, commands);
-    sim.step(commands);
-  }
   snap.sweep = *striper.lastSweep();
-  snap.lines = chain.lastLines();
-  snap.camera_view = striper.cameraView(sim);
+  snap.report = *loop.lastCan();
+  snap.lines = loop.lovpLines();
+  snap.camera_view = striper.cameraView(loop.sim());
   return snap;
+}
+
+double firstSweepEnd_s(const sensors::StriperDef& def) {
+  return def.phase_s + def.sweep_period_s * (kDeflections - 1) / kDeflections;
 }
 
 nlohmann::json striperJson(const vision::DisparityImage& image, const vision::CanReport& report) {

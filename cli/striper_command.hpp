@@ -22,7 +22,7 @@ namespace herbert::cli {
 struct StriperImageOptions {
   std::string scenario_file;
   std::optional<std::uint64_t> seed;  ///< unset = the scenario's own seed
-  double at_s = 1.1;                  ///< simulated time at which the sweep ends
+  double at_s = 1.1;                  ///< simulated time; the picture is of the last sweep ended by then
   std::string out_file;
 };
 
@@ -37,9 +37,13 @@ struct StriperSnapshot {
   render::Frame camera_view;  ///< colour, from the striper camera at the sweep's end
 };
 
-/// Runs the scenario's script with the striper on so that a sweep ends at `at_s` (its first
-/// deflection 31/32 of a sweep period earlier, or at 0). Throws InputError for bad input.
+/// Runs the trial (its colony or its script, as `herbert run` does) to `at_s` with the striper on,
+/// and takes its last complete sweep. Throws InputError for bad input and when no sweep has ended
+/// by `at_s`, std::runtime_error if the physics diverges.
 StriperSnapshot striperSnapshot(const std::string& scenario_file, std::optional<std::uint64_t> seed, double at_s);
+
+/// When the first sweep of a striper ends (its last deflection).
+double firstSweepEnd_s(const sensors::StriperDef& def);
 
 /// {"disparity": 32 rows of 256 (255 = no return), "can": null or {"x", "y", "disparity"},
 ///  "candidates": [...]}: the last disparity image and the LOVP report.

@@ -36,6 +36,8 @@ class SensorAdapter {
   std::optional<SensorPacket> striperLine(const vision::DisparityLine& line);
   /// The newest LOVP report, if a sweep has ended.
   const std::optional<vision::CanReport>& lastCan() const { return last_can_; }
+  /// The chain itself, for pictures of its last sweep.
+  const vision::LovpChain& lovp() const { return lovp_; }
 
  private:
   struct Wires {

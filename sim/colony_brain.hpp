@@ -41,6 +41,7 @@ class ColonyBrain {
   /// Whether the last tick changed inCharge() or active().
   bool changed() const { return changed_; }
   const std::optional<vision::CanReport>& lastCan() const { return adapter_.lastCan(); }
+  const vision::LovpChain& lovp() const { return adapter_.lovp(); }
 
   const controller::Colony& colony() const { return *colony_; }
 

@@ -10,9 +10,8 @@
 #include <stdexcept>
 
 #include "sensors/sensor_set.hpp"
-#include "sensors/striper.hpp"
-#include "sensors/workspace_calibration.hpp"
 #include "sim/colony_brain.hpp"
+#include "sim/trial_loop.hpp"
 #include "sim/robot_description.hpp"
 #include "sim/scheduler.hpp"
 #include "sim/simulation.hpp"
@@ -190,65 +189,6 @@ void playScript(const std::vector<scenario::ScriptStep>& script, std::size_t& ne
   }
 }
 
-namespace {
-
-/// One trial's loop, shared by runTrial and senseAt. One tick (design.md): apply the latched
-/// commands, step the physics, sample the sensors that are due and image the striper's
-/// deflections that are due, tick the colony (its boards run when their clocks say), latch its
-/// commands.
-class TrialLoop {
- public:
-  TrialLoop(const ScenarioDef& scenario, std::uint64_t seed)
-      : scenario_(scenario),
-        world_(world::loadWorld(scenario.world_file)),
-        robot_(robot::loadRobot(scenario.robot_file)),
-        placements_(stream(seed, "placements")),
-        sim_(world_, robot_, drawStart(scenario.start, placements_), scenario.physics_rate_hz, placements_),
-        clock_(sim_.step_s()),
-        sensors_(sensors::sensorSetFor(scenario), sim_, scenario.unit_seed, stream(seed, "sensor_noise")) {
-    sensors_.schedule(clock_);
-    if (scenario.controller.kind == ControllerKind::Colony) {
-      // The striper only feeds the colony's vision; a script does not look.
-      striper_ = std::make_unique<sensors::LightStriper>(sim_, robot_);
-      brain_.emplace(scenario.controller, stream(seed, "board_clocks"), sensors::calibrateWorkspace(sim_, *striper_));
-    }
-  }
-
-  Simulation& sim() { return sim_; }
-  Scheduler& clock() { return clock_; }
-  sensors::SensorSet& sensors() { return sensors_; }
-  const std::optional<ColonyBrain>& brain() const { return brain_; }
-
-  /// One tick; the health message if the physics went bad.
-  std::optional<std::string> step(std::int64_t step) {
-    if (!brain_) playScript(scenario_.script, next_script_step_, sim_, commands_);
-    sim_.step(commands_);
-    if (auto bad = sim_.health()) return bad;
-    sensors_.update(clock_, step + 1, sim_);  // the world as the step left it
-    if (brain_) {
-      while (striper_->nextDeflectionTime() <= sim_.time_s() + 0.5 * sim_.step_s())
-        brain_->striperLine(striper_->deflect(sim_));
-      commands_ = brain_->tick(sim_.time_s(), sensors_.readings());
-    }
-    return std::nullopt;
-  }
-
- private:
-  const ScenarioDef& scenario_;
-  world::WorldDef world_;
-  robot::RobotDescription robot_;
-  Rng placements_;
-  Simulation sim_;
-  Scheduler clock_;
-  sensors::SensorSet sensors_;
-  std::optional<ColonyBrain> brain_;
-  std::unique_ptr<sensors::LightStriper> striper_;
-  body::ActuatorCommands commands_;
-  std::size_t next_script_step_ = 0;
-};
-
-}  // namespace
-
 TrialResult runTrial(const ScenarioDef& scenario, std::uint64_t seed, const TrialHooks& hooks) {
   TrialLoop loop(scenario, seed);
   Simulation& sim = loop.sim();
@@ -296,7 +236,7 @@ TrialResult runTrial(const ScenarioDef& scenario, std::uint64_t seed, const Tria
                    ? finish(Outcome::Success, "ran its full duration")
                    : finish(Outcome::Timeout, "the duration ran out: " + *unmet + at(sim.time_s()));
     }
-    if (auto bad = loop.step(step)) return finish(Outcome::PhysicsError, *bad + at(sim.time_s()));
+    if (auto bad = loop.step()) return finish(Outcome::PhysicsError, *bad + at(sim.time_s()));
     const auto& brain = loop.brain();
     if (brain && brain->changed() && hooks.control)
       hooks.control->row({sim.time_s(), brain->inCharge(), brain->active()});
@@ -308,10 +248,7 @@ TrialResult runTrial(const ScenarioDef& scenario, std::uint64_t seed, const Tria
 
 body::SensorReadings senseAt(const ScenarioDef& scenario, std::uint64_t seed, double at_s) {
   TrialLoop loop(scenario, seed);
-  const auto last_step = static_cast<std::int64_t>(std::llround(at_s / loop.sim().step_s()));
-  for (std::int64_t step = 0; step < last_step; ++step)
-    if (auto bad = loop.step(step))
-      throw std::runtime_error("the simulation diverged: " + *bad + at(loop.sim().time_s()));
+  loop.runTo(at_s);
   loop.sensors().sampleAll(loop.sim());
   return loop.sensors().readings();
 }

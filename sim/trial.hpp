@@ -114,9 +114,9 @@ void playScript(const std::vector<scenario::ScriptStep>& script, std::size_t& ne
 /// simulation ends as Outcome::PhysicsError, naming the body and the time.
 TrialResult runTrial(const scenario::ScenarioDef& scenario, std::uint64_t seed, const TrialHooks& hooks = {});
 
-/// Runs the scenario's script up to simulated time `at_s` (no end conditions are judged), with
-/// the sensors sampled at their rates as in runTrial, then samples every sensor at `at_s` and
-/// returns the readings. Bad input throws InputError; a diverging simulation std::runtime_error.
+/// Runs the scenario (its colony or its script) up to simulated time `at_s` (no end conditions
+/// are judged), with the sensors sampled at their rates as in runTrial, then samples every
+/// sensor at `at_s` and returns the readings. Bad input throws InputError; a diverging simulation std::runtime_error.
 body::SensorReadings senseAt(const scenario::ScenarioDef& scenario, std::uint64_t seed, double at_s);
 
 }  // namespace herbert

@@ -14,7 +14,7 @@ namespace {
 using test_support::runHerbert;
 
 TEST(Sense, PrintsEveryReadingAsJson) {
-  const auto run = runHerbert({"sense", "scenarios/office.yaml", "--at", "0.5"});
+  const auto run = runHerbert({"sense", "scenarios/office.yaml", "--at", "1.5"});
   ASSERT_EQ(run.status, 0) << run.err;
   const auto json = nlohmann::json::parse(run.out);
   for (const char* key : {"ir_bottom", "ir_top", "hand", "arm", "base", "compass", "striper"})
@@ -23,7 +23,11 @@ TEST(Sense, PrintsEveryReadingAsJson) {
   EXPECT_EQ(json["striper"]["disparity"][0].size(), 256u);
   EXPECT_EQ(json["ir_bottom"]["sensors"].size(), 16u);
   EXPECT_EQ(json["ir_top"]["sensors"].size(), 14u);
-  EXPECT_DOUBLE_EQ(json["compass"]["time_s"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(json["compass"]["time_s"].get<double>(), 1.5);
+  // The first sweep ends at 31/32 of 1.1 s: before it the striper has nothing to say.
+  const auto early = runHerbert({"sense", "scenarios/office.yaml", "--at", "0.5"});
+  ASSERT_EQ(early.status, 0) << early.err;
+  EXPECT_TRUE(nlohmann::json::parse(early.out)["striper"].is_null());
 }
 
 TEST(Sense, BadInputExitsTwoNamingFileAndLine) {

@@ -1,0 +1,63 @@
+#include "sim/trial_loop.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "sensors/workspace_calibration.hpp"
+#include "sim/trial.hpp"
+
+namespace herbert {
+
+TrialLoop::TrialLoop(const scenario::ScenarioDef& scenario, std::uint64_t seed, Striper striper)
+    : scenario_(scenario),
+      world_(world::loadWorld(scenario.world_file)),
+      robot_(robot::loadRobot(scenario.robot_file)),
+      placements_(stream(seed, "placements")),
+      sim_(world_, robot_, drawStart(scenario.start, placements_), scenario.physics_rate_hz, placements_),
+      clock_(sim_.step_s()),
+      sensors_(sensors::sensorSetFor(scenario), sim_, scenario.unit_seed, stream(seed, "sensor_noise")) {
+  sensors_.schedule(clock_);
+  const bool colony = scenario.controller.kind == scenario::ControllerKind::Colony;
+  if (colony || striper == Striper::Always) striper_ = std::make_unique<sensors::LightStriper>(sim_, robot_);
+  if (colony)
+    brain_.emplace(scenario.controller, stream(seed, "board_clocks"), sensors::calibrateWorkspace(sim_, *striper_));
+}
+
+std::optional<std::string> TrialLoop::step() {
+  if (!brain_) playScript(scenario_.script, next_script_step_, sim_, commands_);
+  sim_.step(commands_);
+  if (auto bad = sim_.health()) return bad;
+  sensors_.update(clock_, ++steps_, sim_);  // the world as the step left it
+  if (striper_) {
+    while (striper_->nextDeflectionTime() <= sim_.time_s() + 0.5 * sim_.step_s()) {
+      const vision::DisparityLine line = striper_->deflect(sim_);
+      if (brain_) {
+        brain_->striperLine(line);
+      } else if (auto report = lovp_.push(line)) {
+        last_can_ = std::move(*report);
+      }
+    }
+  }
+  if (brain_) commands_ = brain_->tick(sim_.time_s(), sensors_.readings());
+  return std::nullopt;
+}
+
+void TrialLoop::runTo(double at_s) {
+  const auto last_step = static_cast<std::int64_t>(std::llround(at_s / sim_.step_s()));
+  while (steps_ < last_step)
+    if (auto bad = step()) {
+      std::ostringstream when;
+      when.precision(3);
+      when << std::fixed << sim_.time_s();
+      throw std::runtime_error("the simulation diverged: " + *bad + " at t=" + when.str() + " s");
+    }
+}
+
+const std::optional<vision::CanReport>& TrialLoop::lastCan() const { return brain_ ? brain_->lastCan() : last_can_; }
+
+const std::array<vision::LovpLine, vision::kDeflections>& TrialLoop::lovpLines() const {
+  return brain_ ? brain_->lovp().lastLines() : lovp_.lastLines();
+}
+
+}  // namespace herbert

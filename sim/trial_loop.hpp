@@ -1,0 +1,67 @@
+#pragma once
+// One trial's stepping loop, shared by runTrial, senseAt and the striper's pictures. One tick
+// (design.md): apply the latched commands, step the physics, sample the sensors that are due,
+// image the striper's deflections that are due, tick the colony (its boards run when their clocks
+// say) and latch its commands. The end conditions and the records are runTrial's.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "controller/vision/can_report.hpp"
+#include "controller/vision/lovp_chain.hpp"
+#include "sensors/sensor_set.hpp"
+#include "sensors/striper.hpp"
+#include "sim/colony_brain.hpp"
+#include "sim/robot_description.hpp"
+#include "sim/scenario_def.hpp"
+#include "sim/scheduler.hpp"
+#include "sim/simulation.hpp"
+#include "sim/world_def.hpp"
+
+namespace herbert {
+
+class TrialLoop {
+ public:
+  /// When the light-striper runs: only for the colony's vision (a script does not look), or
+  /// always (pictures and `herbert sense`: a scripted robot's striper sees without acting).
+  enum class Striper { ForTheColony, Always };
+
+  /// Loads the world and robot (throws InputError) and builds the trial as runTrial does.
+  TrialLoop(const scenario::ScenarioDef& scenario, std::uint64_t seed, Striper striper = Striper::ForTheColony);
+
+  /// One tick; the health message if the physics went bad.
+  std::optional<std::string> step();
+  /// Steps until simulated time `at_s`; throws std::runtime_error if the physics diverges.
+  void runTo(double at_s);
+
+  Simulation& sim() { return sim_; }
+  Scheduler& clock() { return clock_; }
+  sensors::SensorSet& sensors() { return sensors_; }
+  const std::optional<ColonyBrain>& brain() const { return brain_; }
+  /// The striper, if it runs.
+  sensors::LightStriper* striper() { return striper_.get(); }
+  /// The LOVP chain's report on the last complete sweep, and its lines (figures 4-9 to 4-11).
+  const std::optional<vision::CanReport>& lastCan() const;
+  const std::array<vision::LovpLine, vision::kDeflections>& lovpLines() const;
+
+ private:
+  const scenario::ScenarioDef& scenario_;
+  world::WorldDef world_;
+  robot::RobotDescription robot_;
+  Rng placements_;
+  Simulation sim_;
+  Scheduler clock_;
+  sensors::SensorSet sensors_;
+  std::unique_ptr<sensors::LightStriper> striper_;
+  std::optional<ColonyBrain> brain_;
+  vision::LovpChain lovp_;  ///< the scripted robot's; the colony's own is in its sensor adapter
+  std::optional<vision::CanReport> last_can_;
+  body::ActuatorCommands commands_;
+  std::size_t next_script_step_ = 0;
+  std::int64_t steps_ = 0;
+};
+
+}  // namespace herbert
