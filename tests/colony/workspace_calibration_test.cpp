@@ -22,6 +22,8 @@ std::string describe(const controller::StriperCalibration& c) {
   return out;
 }
 
+// Fails when the striper's frames, its sweep or the arm's workspace change: the message prints
+// the new measurement, to be copied into controller/striper_calibration.cpp.
 TEST(WorkspaceCalibration, TheCommittedTablesAreTheOnesMeasuredOnHerbertsStriper) {
   test::Rig rig(test::emptyWorld());
   sensors::LightStriper striper(*rig.sim, test::herbertUrdf());
