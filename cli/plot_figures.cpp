@@ -29,14 +29,6 @@ constexpr double kPlanSize_px = 900;
 constexpr double kArmScale_px_per_m = 550;
 constexpr double kMargin_px = 40, kTitle_px = 50;
 
-void text(cairo_t* cr, double x, double y, const std::string& s, double size = 13) {
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-  cairo_move_to(cr, x, y);
-  cairo_show_text(cr, s.c_str());
-}
-
 double textWidth(cairo_t* cr, const std::string& s) {
   cairo_text_extents_t e;
   cairo_text_extents(cr, s.c_str(), &e);

@@ -1,11 +1,12 @@
 #pragma once
-// A white cairo picture that ends as a PNG file: what every picture command draws on.
+// A white cairo picture that ends as a PNG file, and its text: what every picture command draws with.
 
 #include <cairo.h>
 
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 namespace herbert::cli {
 
@@ -25,5 +26,14 @@ struct PngCanvas {
       throw std::runtime_error(path.string() + ": cannot be written");
   }
 };
+
+/// Black sans-serif text with its baseline starting at (x, y).
+inline void text(cairo_t* cr, double x, double y, const std::string& s, double size = 13) {
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  cairo_move_to(cr, x, y);
+  cairo_show_text(cr, s.c_str());
+}
 
 }  // namespace herbert::cli

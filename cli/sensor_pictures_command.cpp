@@ -30,14 +30,6 @@ constexpr double kFoot_m = 0.3048;
 /// Grab zone of the fingers, 1.5" wide (3.2, figure 3-5).
 constexpr double kGrabZone_m = 1.5 * 0.0254;
 
-void text(cairo_t* cr, double x, double y, const std::string& s, double size = 13) {
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-  cairo_move_to(cr, x, y);
-  cairo_show_text(cr, s.c_str());
-}
-
 /// Figure 5-3: the robot seen from above, travel direction up; each ring's detection points
 /// for the white sheet along each sensor's real axis, joined into a perimeter; dead and
 /// blocked sensors (the real robot's, 5.1) left out.

@@ -6,8 +6,7 @@ namespace herbert {
 
 ColonyBrain::ColonyBrain(const scenario::ControllerDef& def, std::mt19937_64 board_clocks,
                          const controller::StriperCalibration& striper)
-    : clocks_(board_clocks),
-      colony_(std::make_unique<controller::Colony>(controller::herbertWiring(striper), clocks_)),
+    : colony_(std::make_unique<controller::Colony>(controller::herbertWiring(striper), board_clocks)),
       adapter_(*colony_) {
   for (const auto& name : def.boards_off) colony_->setBoardOn(colony_->board(name), false);
   for (const auto& name : def.levels_off) colony_->setLevelOn(colony_->level(name), false);

@@ -48,7 +48,6 @@ class ColonyBrain {
  private:
   void record(const controller::Trace& trace);
 
-  std::mt19937_64 clocks_;
   std::unique_ptr<controller::Colony> colony_;
   controller::SensorAdapter adapter_;
   std::vector<controller::SensorPacket> pending_;  ///< striper reports waiting for the tick
