@@ -61,6 +61,8 @@ struct LightStriper::Views {
   std::vector<float> reflectance;
   std::vector<std::int32_t> object;
   std::vector<std::uint8_t> joined;     ///< pixel and the next one up lie on one surface
+  std::vector<float> glare;             ///< a lamp's highlight, in units of the threshold
+  std::vector<Eigen::Isometry3f> to_local;  ///< world to each instance's frame at the last render
   /// Per wide scan line, bottom up: the runs of pixels joined into one surface (first and last
   /// pixel), those of line c at runs[first_run[c]] up to runs[first_run[c + 1]].
   struct Run {
@@ -217,49 +219,62 @@ void LightStriper::renderViews(const Simulation& sim) {
     const double most = m * filter_max * lamps_intensity;
     min_lobe.push_back(most > 0 ? std::pow((1 - 1e-6) / most, 1 / def_.highlight_shininess) : 2.0);
   }
-  std::vector<float> glare(static_cast<std::size_t>(h));
-  std::vector<double> lobes;
-  lobes.reserve(lights.size());
-  for (int c = 0; c < w; ++c) {
+  // Every instance's pose, inverted once, in float: the rendered point in its object's frame.
+  v.to_local.resize(scene.instances.size());
+  for (std::size_t k = 0; k < scene.instances.size(); ++k) v.to_local[k] = v.rendered_poses[k].inverse().cast<float>();
+  v.glare.assign(n, 0);
+  std::vector<double> lobes(lights.size());
+  // The frame is row-major and the views column-major (a scan line a column): blocks of
+  // kTile columns read the frame in runs and keep the columns they write in cache.
+  constexpr int kTile = 16;
+  for (int c0 = 0; c0 < w; c0 += kTile) {
     for (int r = 0; r < h; ++r) {
-      const std::size_t src = f.index(c, r), i = static_cast<std::size_t>(c) * h + r;
-      glare[static_cast<std::size_t>(r)] = 0;
-      v.object[i] = f.object[src];
-      if (f.object[src] < 0) continue;
-      const Eigen::Vector3d x = f.position_m[src].cast<double>(), normal = f.normal[src].cast<double>();
-      const Eigen::Isometry3d& pose = v.rendered_poses[static_cast<std::size_t>(f.object[src])];
-      const Eigen::Vector3f local = (pose.linear().transpose() * (x - pose.translation())).cast<float>();
-      v.local_x[i] = local.x();
-      v.local_y[i] = local.y();
-      v.local_z[i] = local.z();
-      v.local_normal[i] = (pose.linear().transpose() * normal).cast<float>();
-      const auto material = static_cast<std::size_t>(scene.instances[static_cast<std::size_t>(f.object[src])].material);
-      v.reflectance[i] = static_cast<float>(diffuse[material] * v.filter[i]);
-      const Eigen::Vector3d to_eye = eye - x;
-      const double r_camera = to_eye.norm();
-      // A lamp mirrored toward the camera (in units of the detection threshold).
-      lobes.clear();
-      double best_lobe = 0;
-      for (const world::LightDef& lamp : lights) {
-        const Eigen::Vector3d to_lamp = (lamp.at_m - x).normalized();
-        const double n_l = normal.dot(to_lamp);
-        const double lobe = n_l <= 0 ? 0.0 : (2 * n_l * normal - to_lamp).dot(to_eye / r_camera);
-        lobes.push_back(lobe);
-        best_lobe = std::max(best_lobe, lobe);
+      for (int c = c0; c < std::min(c0 + kTile, w); ++c) {
+        const std::size_t src = f.index(c, r), i = static_cast<std::size_t>(c) * h + r;
+        v.object[i] = f.object[src];
+        if (f.object[src] < 0) continue;
+        const auto o = static_cast<std::size_t>(f.object[src]);
+        const Eigen::Vector3f local = v.to_local[o] * f.position_m[src];
+        v.local_x[i] = local.x();
+        v.local_y[i] = local.y();
+        v.local_z[i] = local.z();
+        v.local_normal[i] = v.to_local[o].linear() * f.normal[src];
+        const auto material = static_cast<std::size_t>(scene.instances[o].material);
+        v.reflectance[i] = static_cast<float>(diffuse[material] * v.filter[i]);
+        // A lobe is at most 1: where a material's least lobe to glare is above that, no lamp
+        // can make a highlight on it.
+        if (min_lobe[material] > 1) continue;
+        const Eigen::Vector3d x = f.position_m[src].cast<double>(), normal = f.normal[src].cast<double>();
+        const Eigen::Vector3d to_eye = eye - x;
+        const double r_camera = to_eye.norm();
+        // A lamp mirrored toward the camera (in units of the detection threshold).
+        double best_lobe = 0;
+        for (std::size_t k = 0; k < lights.size(); ++k) {
+          const Eigen::Vector3d to_lamp = (lights[k].at_m - x).normalized();
+          const double n_l = normal.dot(to_lamp);
+          lobes[k] = n_l <= 0 ? 0.0 : (2 * n_l * normal - to_lamp).dot(to_eye / r_camera);
+          best_lobe = std::max(best_lobe, lobes[k]);
+        }
+        if (best_lobe < min_lobe[material]) continue;  // no highlight can reach 1
+        double g = 0;
+        for (std::size_t k = 0; k < lights.size(); ++k)
+          if (lobes[k] > 0) g += lights[k].intensity * std::pow(lobes[k], def_.highlight_shininess);
+        v.glare[i] = static_cast<float>(mirrored[material] * g * v.filter[i]);
       }
-      if (best_lobe < min_lobe[material]) continue;  // no highlight can reach 1
-      double g = 0;
-      for (std::size_t k = 0; k < lights.size(); ++k)
-        if (lobes[k] > 0) g += lights[k].intensity * std::pow(lobes[k], def_.highlight_shininess);
-      glare[static_cast<std::size_t>(r)] = static_cast<float>(mirrored[material] * g * v.filter[i]);
+    }
+  }
+  for (int c = 0; c < w; ++c) {
+    const std::size_t column = static_cast<std::size_t>(c) * h;
+    // Neighbours on one object are compared in its frame, where the distance is the world's.
+    for (int r = 0; r + 1 < h; ++r) {
+      const std::size_t i = column + r;
+      if (v.object[i] < 0 || v.object[i] != v.object[i + 1]) continue;
+      const float dx = v.local_x[i] - v.local_x[i + 1], dy = v.local_y[i] - v.local_y[i + 1],
+                  dz = v.local_z[i] - v.local_z[i + 1];
+      v.joined[i] = dx * dx + dy * dy + dz * dz < kMaxPixelGapM * kMaxPixelGapM;
     }
     for (int r = 0; r + 1 < h; ++r) {
-      const std::size_t i = static_cast<std::size_t>(c) * h + r;
-      v.joined[i] = v.object[i] >= 0 && v.object[i] == v.object[i + 1] &&
-                    (f.position_m[f.index(c, r)] - f.position_m[f.index(c, r + 1)]).norm() < kMaxPixelGapM;
-    }
-    for (int r = 0; r + 1 < h; ++r) {
-      const std::size_t i = static_cast<std::size_t>(c) * h + r;
+      const std::size_t i = column + r;
       if (!v.joined[i]) continue;
       if (r > 0 && v.joined[i - 1]) {
         v.runs.back().last = r + 1;
@@ -270,12 +285,12 @@ void LightStriper::renderViews(const Simulation& sim) {
     v.first_run.push_back(static_cast<int>(v.runs.size()));
     // The first narrow highlight up the line (a wide glare is ambient light, 4.1).
     for (int r = 0; r < h;) {
-      if (glare[static_cast<std::size_t>(r)] < 1) {
+      if (v.glare[column + r] < 1) {
         ++r;
         continue;
       }
       int end = r;
-      while (end < h && glare[static_cast<std::size_t>(end)] >= 1) ++end;
+      while (end < h && v.glare[column + end] >= 1) ++end;
       if (end - r <= def_.narrow_spot_px) {
         v.highlight_row[static_cast<std::size_t>(c)] = r;
         break;

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 
 #include "striper_rig.hpp"
 
@@ -16,9 +17,21 @@ namespace {
 using namespace herbert;
 using Clock = std::chrono::steady_clock;
 
+/// CPU seconds of the whole process, llvmpipe's raster threads included: on a machine shared
+/// with other jobs the wall clock counts their time too, this does not (their cache and core
+/// sharing still slow it: it varied by a third between runs on 2 cores shared by 4 builds;
+/// valgrind --tool=callgrind's instruction counts are the repeatable measure).
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 struct Run {
   double wall_s = 0;
   double striper_s = 0;      ///< all deflections
+  double striper_cpu_s = 0;  ///< the same in CPU time
+  double cpu_s = 0;          ///< the whole run in CPU time
   double scan_only_s = 0;    ///< deflections that reused the last views
   long scan_only = 0;
   long sweeps = 0;
@@ -40,13 +53,16 @@ Run run(const world::WorldDef& w, double seconds, bool striper_on, body::BaseDri
   commands.translate = translate;
   commands.rotate = rotate;
   const auto start = Clock::now();
+  const double cpu_start = cpuSeconds();
   while (rig.sim->time_s() < seconds) {
     if (striper && rig.sim->time_s() + 0.5 * rig.sim->step_s() >= striper->nextDeflectionTime()) {
       const long renders = striper->renders();
       const auto t0 = Clock::now();
+      const double cpu0 = cpuSeconds();
       if (chain.push(striper->deflect(*rig.sim))) ++out.sweeps;
       const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
       out.striper_s += dt;
+      out.striper_cpu_s += cpuSeconds() - cpu0;
       if (striper->renders() == renders) {
         out.scan_only_s += dt;
         ++out.scan_only;
@@ -56,6 +72,7 @@ Run run(const world::WorldDef& w, double seconds, bool striper_on, body::BaseDri
     rig.sim->step(commands);
   }
   out.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  out.cpu_s = cpuSeconds() - cpu_start;
   if (striper) out.renders = striper->renders();
   return out;
 }
@@ -78,11 +95,13 @@ int main(int argc, char** argv) {
                           Motion{"driving", BaseDrive::Decrease, BaseDrive::Hold}}) {
     const Run off = run(w, seconds, false, m.translate, m.rotate);
     const Run on = run(w, seconds, true, m.translate, m.rotate);
-    const double per_sweep_ms = 1000 * on.striper_s / static_cast<double>(std::max<long>(on.sweeps, 1));
+    const double sweeps = static_cast<double>(std::max<long>(on.sweeps, 1));
     const double rendered = static_cast<double>(vision::kDeflections * on.sweeps - on.scan_only);
-    std::printf("%-8s %5.1f s simulated: striper off %6.1fx real time, on %6.1fx; %.1f ms per sweep; "
+    std::printf("%-8s %5.1f s simulated: striper off %6.1fx real time (%.1fx per CPU second), on %6.1fx (%.1fx); "
+                "%.1f ms per sweep (%.1f ms CPU); "
                 "%ld of %ld deflections rendered again (%.2f ms each), the rest %.2f ms each; made in %.0f ms\n",
-                m.name, seconds, seconds / off.wall_s, seconds / on.wall_s, per_sweep_ms, on.renders,
+                m.name, seconds, seconds / off.wall_s, seconds / off.cpu_s, seconds / on.wall_s, seconds / on.cpu_s,
+                1000 * on.striper_s / sweeps, 1000 * on.striper_cpu_s / sweeps, on.renders,
                 vision::kDeflections * on.sweeps, 1000 * (on.striper_s - on.scan_only_s) / std::max(rendered, 1.0),
                 1000 * on.scan_only_s / static_cast<double>(std::max<long>(on.scan_only, 1)), 1000 * on.construction_s);
   }

@@ -61,7 +61,10 @@ int readingsOf(const sensors::StriperSweep& sweep, int instance) {
 //   hide the can from the camera or the laser's sheet from the can (the elbow, 0.74 m out and
 //   level with the camera, crosses the view at bench height). Parking the hand at 0.85 m lifts
 //   the elbow clear and finds 31, but moves AT-HOME under four sim tests (robot body, grasp,
-//   scripted fetches), so it is left for the arm's owners;
+//   scripted fetches), so it is left for the arm's owners. Moving the striper does not help
+//   (measured, laser kept 0.18 m above and 0.09 m right of the camera): camera 6, 12 or 18 cm
+//   higher finds 19, 17, 13 (the elbow then sits lower in the view, over the bench cans); 6 cm
+//   nearer the arm's plane 18, 5 cm farther 24; 10 or 20 cm farther back 26 and 23;
 // - at 0.5 m right of the heading (2): the can's right side touches the bench top's own
 //   returns, so the LOVPs, which part objects only where they are not 4-connected (4.2), find
 //   no right side (the camera's 20-degree look down leans verticals right of centre against the
@@ -276,7 +279,7 @@ TEST(StriperDeterminism, SameSceneTwiceGivesIdenticalImages) {
 // views_interval_deflections and carrying the rendered points along with their objects gives,
 // while Herbert turns or drives before a can on a bench and a wall, nearly the image that
 // rendering afresh at every deflection gives. Over 3 sweeps per motion, of the returns in
-// either image at least 90% (chosen; measured 95% turning, 96% driving) are in both within a
+// either image at least 90% (chosen; measured 92% turning, 93% driving) are in both within a
 // pixel of disparity. No reading moves by more: the rest are returns and gaps trading places
 // where the brightness is at the threshold (4.2's "narrow spikes") and the two renders sample
 // the surface at points a fraction of a pixel apart, or where an edge hid or bared something.
