@@ -40,13 +40,23 @@ target_compile_options(herbert_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
   $<$<BOOL:${HERBERT_WERROR}>:-Werror>)
 add_library(herbert::warnings ALIAS herbert_warnings)
 
+# ASan + UBSan on everything built here (scripts/sanitize.sh: clang, build-asan/). Under clang
+# the code is also coverage-instrumented so the libFuzzer targets of tests/fuzz can steer.
+option(HERBERT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(HERBERT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+                      $<$<CXX_COMPILER_ID:Clang>:-fsanitize=fuzzer-no-link>)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 if(EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
 # The brain first: the world (sim/) drives it through the body interface.
 add_subdirectory(controller)
 add_subdirectory(sim)
-foreach(part cli)
+# batch/ (many trials in worker processes or MPI ranks) before the command line that runs it.
+foreach(part batch cli)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

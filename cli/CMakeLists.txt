@@ -1,6 +1,6 @@
 # herbert: the command line. `herbert run` runs one scenario and writes its results,
-# `herbert check` validates robot, world and scenario files.
+# `herbert check` validates robot, world and scenario files, `herbert batch` runs many (batch/).
 file(GLOB herbert_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(herbert ${herbert_cli_sources})
 # cairo (found at the top) draws `herbert sensor-pictures` and `herbert plot`.
-target_link_libraries(herbert PRIVATE herbert::sim herbert::controller CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::CAIRO herbert::warnings)
+target_link_libraries(herbert PRIVATE herbert::sim herbert::batch herbert::controller CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::CAIRO herbert::warnings)

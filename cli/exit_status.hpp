@@ -6,5 +6,6 @@ namespace herbert::cli {
 inline constexpr int kExitRan = 0;           ///< did what was asked, whatever a trial's outcome
 inline constexpr int kExitInternalError = 1; ///< a bug, or results that could not be written
 inline constexpr int kExitBadInput = 2;      ///< a malformed input file, or a usage error
+inline constexpr int kExitBelowMinSuccess = 3; ///< `herbert batch --min-success P`: the rate fell below P
 
 }  // namespace herbert::cli

@@ -5,16 +5,27 @@
 //   herbert sense SCENARIO [--seed N] [--at T]
 //   herbert sensor-pictures [--out DIR] [--unit-seed N]
 //   herbert plot SCENARIO RUN_DIR [--out DIR]
-// Exit status (exit_status.hpp): 0 ran, 2 bad input or usage, 1 internal error. No exception
+//   herbert batch SCENARIO [--trials N] [--jobs J] [--out DIR] [--resume] [--min-success P] [--shard i/n]
+//   herbert merge OUT.sqlite DB...
+//   herbert plot-batch DIR [--out DIR]
+//   herbert report DIR... [--csv] [--html OUT]
+//   herbert ablate SCENARIO [--trials N] [--jobs J] [--out DIR]
+// Exit status (exit_status.hpp): 0 ran, 2 bad input or usage, 1 internal error, 3 a batch below
+// --min-success. No exception
 // leaves main.
 
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
 
+#include "cli/ablate_command.hpp"
+#include "cli/batch_command.hpp"
 #include "cli/check_command.hpp"
 #include "cli/exit_status.hpp"
+#include "cli/merge_command.hpp"
+#include "cli/plot_batch_command.hpp"
 #include "cli/plot_command.hpp"
+#include "cli/report_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/striper_command.hpp"
 #include "cli/wiring_command.hpp"
@@ -43,6 +54,18 @@ int dispatch(int argc, char** argv) {
   addStriperImageCommand(app, striper_options)->final_callback([&] { status = striperImage(striper_options); });
   PlotOptions plot_options;
   addPlotCommand(app, plot_options)->final_callback([&] { status = plotRun(plot_options); });
+  PlotBatchOptions plot_batch_options;
+  addPlotBatchCommand(app, plot_batch_options)->final_callback([&] { status = plotBatchCommand(plot_batch_options); });
+  BatchOptions batch_options;
+  addBatchCommand(app, batch_options)->final_callback([&] { status = runBatchCommand(batch_options); });
+  BatchWorkerOptions worker_options;
+  addBatchWorkerCommand(app, worker_options)->final_callback([&] { status = runBatchWorker(worker_options); });
+  MergeOptions merge_options;
+  addMergeCommand(app, merge_options)->final_callback([&] { status = mergeCommand(merge_options); });
+  ReportOptions report_options;
+  addReportCommand(app, report_options)->final_callback([&] { status = reportCommand(report_options); });
+  AblateOptions ablate_options;
+  addAblateCommand(app, ablate_options)->final_callback([&] { status = ablateCommand(ablate_options); });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

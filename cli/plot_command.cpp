@@ -69,8 +69,9 @@ int plotRun(const PlotOptions& options) {
   }
   const fs::path out = options.out_dir.empty() ? run : fs::path(options.out_dir);
   fs::create_directories(out);
-  plotBasePath(world, trace, result.first, out / "base_path.png");
-  plotFingertipPath(arm, trace, result.first, out / "fingertip_path.png");
+  const std::vector<PlottedRun> runs = {{std::move(trace), false}};
+  plotBasePaths(world, runs, result.first, out / "base_path.png");
+  plotFingertipPaths(arm, runs, result.first, out / "fingertip_path.png");
   plotTimeline(control, result.second, result.first, out / "control_timeline.png");
   std::cout << "plotted " << result.first << " -> " << (out / "base_path.png").string() << ", "
             << (out / "fingertip_path.png").string() << ", " << (out / "control_timeline.png").string() << '\n';

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -80,12 +81,47 @@ double tickStep(double span, int ticks) {
   return 10 * decade;
 }
 
+/// A run's path colour: blue, or red for a failed run; translucent when many runs overlap.
+void pathColour(cairo_t* cr, const PlottedRun& run, std::size_t runs) {
+  const double alpha = runs > 1 ? 0.6 : 1.0;
+  if (run.failed) cairo_set_source_rgba(cr, 0.85, 0.1, 0.1, alpha);
+  else cairo_set_source_rgba(cr, 0.1, 0.2, 0.85, alpha);
+}
+
+void strokePath(cairo_t* cr, const std::vector<Point>& path) {
+  cairo_set_line_width(cr, 2);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  polyline(cr, path);
+  cairo_stroke(cr);
+}
+
+/// Green and red dots at a path's start and end.
+void endDots(cairo_t* cr, const std::vector<Point>& path, double radius_px) {
+  for (const auto& [p, green] : {std::pair{path.front(), true}, std::pair{path.back(), false}}) {
+    cairo_set_source_rgb(cr, green ? 0.1 : 0.85, green ? 0.7 : 0.1, 0.1);
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, p.first, p.second, radius_px, 0, 2 * kPi);
+    cairo_fill(cr);
+  }
+}
+
+/// The figure's title, with how many runs it overlays when there are several.
+std::string titled(const std::string& title, const std::vector<PlottedRun>& runs) {
+  if (runs.size() < 2) return title;
+  std::size_t failed = 0;
+  for (const PlottedRun& r : runs) failed += r.failed ? 1 : 0;
+  return title + " (" + std::to_string(runs.size()) + " runs overlaid, " + std::to_string(failed) + " failed: red)";
+}
+
 }  // namespace
 
-void plotBasePath(const world::WorldDef& world, const RunTrace& trace, const std::string& title, const fs::path& out) {
+void plotBasePaths(const world::WorldDef& world, const std::vector<PlottedRun>& runs, const std::string& title,
+                   const fs::path& out) {
   Eigen::AlignedBox2d bounds;
   for (const world::Room& r : world.rooms) bounds.extend(r.min_m).extend(r.max_m);
-  for (std::size_t i = 0; i < trace.time_s.size(); ++i) bounds.extend(Eigen::Vector2d(trace.base_x_m[i], trace.base_y_m[i]));
+  for (const PlottedRun& run : runs)
+    for (std::size_t i = 0; i < run.trace.time_s.size(); ++i)
+      bounds.extend(Eigen::Vector2d(run.trace.base_x_m[i], run.trace.base_y_m[i]));
   bounds.extend(bounds.min() - Eigen::Vector2d::Constant(0.3)).extend(bounds.max() + Eigen::Vector2d::Constant(0.3));
   const double scale = kPlanSize_px / bounds.sizes().maxCoeff();
   const int w = static_cast<int>(bounds.sizes().x() * scale + 2 * kMargin_px);
@@ -121,70 +157,79 @@ void plotBasePath(const world::WorldDef& world, const RunTrace& trace, const std
     else cairo_set_source_rgba(cr, 0.55, 0.42, 0.30, 0.45);
     cairo_fill(cr);
   }
-  for (const RunTrace::CanEnds& can : trace.cans) {
-    cairo_set_source_rgb(cr, 0.95, 0.55, 0.05);
-    cairo_set_line_width(cr, 1.5);
-    const auto [fx, fy] = px(can.first_x_m, can.first_y_m);
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, fx, fy, 0.033 * scale + 2, 0, 2 * kPi);
-    cairo_stroke(cr);
-    const auto [lx, ly] = px(can.last_x_m, can.last_y_m);
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, lx, ly, 0.033 * scale, 0, 2 * kPi);
-    cairo_fill(cr);
-  }
+  for (const PlottedRun& run : runs)
+    for (const RunTrace::CanPath& can : run.trace.cans) {
+      cairo_set_source_rgb(cr, 0.95, 0.55, 0.05);
+      cairo_set_line_width(cr, 1.5);
+      const auto [fx, fy] = px(can.x_m.front(), can.y_m.front());
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, fx, fy, 0.033 * scale + 2, 0, 2 * kPi);
+      cairo_stroke(cr);
+      const auto [lx, ly] = px(can.x_m.back(), can.y_m.back());
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, lx, ly, 0.033 * scale, 0, 2 * kPi);
+      cairo_fill(cr);
+    }
 
-  // The robot at the start (outline) and the end (filled), each with its heading.
-  const std::size_t last = trace.time_s.size() - 1;
-  for (const std::size_t i : {std::size_t{0}, last}) {
-    const auto [cx, cy] = px(trace.base_x_m[i], trace.base_y_m[i]);
-    const double yaw = trace.base_yaw_rad[i];
-    cairo_set_source_rgba(cr, 0.15, 0.35, 0.90, i == 0 ? 0.9 : 0.35);
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, cx, cy, kBaseRadius_m * scale, 0, 2 * kPi);
-    cairo_set_line_width(cr, 2);
-    if (i == 0) cairo_stroke(cr);
-    else cairo_fill(cr);
-    cairo_set_source_rgb(cr, 0.05, 0.15, 0.5);
-    cairo_move_to(cr, cx, cy);
-    cairo_line_to(cr, cx + kBaseRadius_m * scale * std::cos(yaw), cy - kBaseRadius_m * scale * std::sin(yaw));
-    cairo_stroke(cr);
+  for (const PlottedRun& run : runs) {
+    const RunTrace& trace = run.trace;
+    // The robot at the start (outline) and the end (filled), each with its heading.
+    const std::size_t last = trace.time_s.size() - 1;
+    for (const std::size_t i : {std::size_t{0}, last}) {
+      const auto [cx, cy] = px(trace.base_x_m[i], trace.base_y_m[i]);
+      const double yaw = trace.base_yaw_rad[i];
+      cairo_set_source_rgba(cr, 0.15, 0.35, 0.90, i == 0 ? 0.9 : 0.35 / static_cast<double>(runs.size()));
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, cx, cy, kBaseRadius_m * scale, 0, 2 * kPi);
+      cairo_set_line_width(cr, runs.size() > 1 ? 1 : 2);
+      if (i == 0) cairo_stroke(cr);
+      else cairo_fill(cr);
+      cairo_set_source_rgb(cr, 0.05, 0.15, 0.5);
+      cairo_move_to(cr, cx, cy);
+      cairo_line_to(cr, cx + kBaseRadius_m * scale * std::cos(yaw), cy - kBaseRadius_m * scale * std::sin(yaw));
+      cairo_stroke(cr);
+    }
   }
-  std::vector<Point> path;
-  for (std::size_t i = 0; i < trace.time_s.size(); ++i) path.push_back(px(trace.base_x_m[i], trace.base_y_m[i]));
-  cairo_set_source_rgb(cr, 0.1, 0.2, 0.85);
-  cairo_set_line_width(cr, 2);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  polyline(cr, path);
-  cairo_stroke(cr);
+  for (const PlottedRun& run : runs) {
+    std::vector<Point> path;
+    for (std::size_t i = 0; i < run.trace.time_s.size(); ++i) path.push_back(px(run.trace.base_x_m[i], run.trace.base_y_m[i]));
+    pathColour(cr, run, runs.size());
+    strokePath(cr, path);
+  }
 
   // A 1 m scale bar.
   const double bar_y = h - kMargin_px / 2;
   cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, 2);
   cairo_move_to(cr, kMargin_px, bar_y);
   cairo_line_to(cr, kMargin_px + scale, bar_y);
   cairo_stroke(cr);
   text(cr, kMargin_px + scale + 8, bar_y + 4, "1 m");
-  text(cr, kMargin_px, 24, title, 15);
+  text(cr, kMargin_px, 24, titled(title, runs), 15);
   text(cr, kMargin_px, 42,
-       "base path (blue), robot at start (ring) and end (disc); walls dark, furniture brown, home green; "
+       "base path blue, robot at start (ring) and end (disc); walls dark, furniture brown, home green; "
        "cans: first place ring, last disc",
        11);
   canvas.write(out);
 }
 
-void plotFingertipPath(const arm::ArmGeometry& arm, const RunTrace& trace, const std::string& title,
-                       const fs::path& out) {
+void plotFingertipPaths(const arm::ArmGeometry& arm, const std::vector<PlottedRun>& runs, const std::string& title,
+                        const fs::path& out) {
   // Arm-plane coordinates: out along the heading from the robot's axis, and height.
-  std::vector<Eigen::Vector2d> tip;
-  for (std::size_t i = 0; i < trace.time_s.size(); ++i) {
-    const Eigen::Vector2d heading(std::cos(trace.base_yaw_rad[i]), std::sin(trace.base_yaw_rad[i]));
-    const Eigen::Vector2d rel(trace.hand_x_m[i] - trace.base_x_m[i], trace.hand_y_m[i] - trace.base_y_m[i]);
-    tip.emplace_back(heading.dot(rel), trace.hand_z_m[i]);
+  std::vector<std::vector<Eigen::Vector2d>> tips;
+  for (const PlottedRun& run : runs) {
+    const RunTrace& trace = run.trace;
+    std::vector<Eigen::Vector2d>& tip = tips.emplace_back();
+    for (std::size_t i = 0; i < trace.time_s.size(); ++i) {
+      const Eigen::Vector2d heading(std::cos(trace.base_yaw_rad[i]), std::sin(trace.base_yaw_rad[i]));
+      const Eigen::Vector2d rel(trace.hand_x_m[i] - trace.base_x_m[i], trace.hand_y_m[i] - trace.base_y_m[i]);
+      tip.emplace_back(heading.dot(rel), trace.hand_z_m[i]);
+    }
   }
   const double inner = arm.base_radius_m + arm::kWorkspaceCentreBeyondEdge_m - arm::kWorkspaceWidth_m / 2;
   Eigen::AlignedBox2d bounds(Eigen::Vector2d(0, 0), Eigen::Vector2d(inner + arm::kWorkspaceWidth_m + 0.15, kBodyHeight_m + 0.1));
-  for (const Eigen::Vector2d& p : tip) bounds.extend(p);
+  for (const auto& tip : tips)
+    for (const Eigen::Vector2d& p : tip) bounds.extend(p);
   const double s = kArmScale_px_per_m;
   const int w = static_cast<int>(bounds.sizes().x() * s + 2 * kMargin_px);
   const int h = static_cast<int>(bounds.sizes().y() * s + 2 * kMargin_px + kTitle_px);
@@ -220,17 +265,12 @@ void plotFingertipPath(const arm::ArmGeometry& arm, const RunTrace& trace, const
   cairo_line_to(cr, f1x, f1y);
   cairo_stroke(cr);
 
-  std::vector<Point> path;
-  for (const Eigen::Vector2d& p : tip) path.push_back(px(p.x(), p.y()));
-  cairo_set_source_rgb(cr, 0.1, 0.2, 0.85);
-  cairo_set_line_width(cr, 2);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  polyline(cr, path);
-  cairo_stroke(cr);
-  for (const auto& [p, green] : {std::pair{path.front(), true}, std::pair{path.back(), false}}) {
-    cairo_set_source_rgb(cr, green ? 0.1 : 0.85, green ? 0.7 : 0.1, 0.1);
-    cairo_arc(cr, p.first, p.second, 5, 0, 2 * kPi);
-    cairo_fill(cr);
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    std::vector<Point> path;
+    for (const Eigen::Vector2d& p : tips[r]) path.push_back(px(p.x(), p.y()));
+    pathColour(cr, runs[r], runs.size());
+    strokePath(cr, path);
+    endDots(cr, path, runs.size() > 1 ? 3 : 5);
   }
   const double bar_y = h - kMargin_px / 2;
   cairo_set_source_rgb(cr, 0, 0, 0);
@@ -238,10 +278,95 @@ void plotFingertipPath(const arm::ArmGeometry& arm, const RunTrace& trace, const
   cairo_line_to(cr, w - kMargin_px, bar_y);
   cairo_stroke(cr);
   text(cr, w - kMargin_px - 0.1 * s - 50, bar_y + 4, "10 cm");
-  text(cr, kMargin_px, 24, title, 15);
+  text(cr, kMargin_px, 24, titled(title, runs), 15);
   text(cr, kMargin_px, 42,
        "fingertips in the arm's plane (blue, start green, end red); workspace green, AT-HOME purple",
        11);
+  canvas.write(out);
+}
+
+void plotCenteringPaths(const arm::ArmGeometry& arm, const std::vector<PlottedRun>& runs, const std::string& title,
+                        const fs::path& out) {
+  // The grab zone (4.4): 3" across the arm's line by 12" along it, centred in the workspace.
+  constexpr double kZoneAcross_m = 3 * 0.0254, kZoneAlong_m = 12 * 0.0254;
+  // The frame reaches at most this far from the axis; farther parts of a path are clipped
+  // (chosen: a room's width; more would shrink the grab zone to a few pixels).
+  constexpr double kReach_m = 2.0;
+  constexpr double kScale_px_per_m = 400;  // chosen: the grab zone's 3" are 30 px
+  const double centre_m = arm.base_radius_m + arm::kWorkspaceCentreBeyondEdge_m;
+  // Each run's can in the robot's frame: (left of the arm's line, forward of the axis).
+  std::vector<std::vector<Eigen::Vector2d>> paths;
+  for (const PlottedRun& run : runs) {
+    const RunTrace& t = run.trace;
+    std::vector<Eigen::Vector2d> best;
+    double best_miss_m = std::numeric_limits<double>::infinity();
+    for (const RunTrace::CanPath& can : t.cans) {
+      std::vector<Eigen::Vector2d> path;
+      double miss_m = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < t.time_s.size(); ++i) {
+        const Eigen::Vector2d heading(std::cos(t.base_yaw_rad[i]), std::sin(t.base_yaw_rad[i]));
+        const Eigen::Vector2d rel(can.x_m[i] - t.base_x_m[i], can.y_m[i] - t.base_y_m[i]);
+        const Eigen::Vector2d p(heading.x() * rel.y() - heading.y() * rel.x(), heading.dot(rel));
+        path.push_back(p);
+        miss_m = std::min(miss_m, (p - Eigen::Vector2d(0, centre_m)).norm());
+      }
+      if (miss_m < best_miss_m) best_miss_m = miss_m, best = std::move(path);
+    }
+    paths.push_back(std::move(best));
+  }
+  // Wide enough for the legend, deep enough for the body, and symmetric about the arm's line.
+  Eigen::AlignedBox2d bounds(Eigen::Vector2d(-0.8, -arm.base_radius_m), Eigen::Vector2d(0.8, centre_m + 0.4));
+  for (const auto& path : paths)
+    for (const Eigen::Vector2d& p : path) {
+      const Eigen::Vector2d kept = p.cwiseMax(Eigen::Vector2d(-kReach_m, 0)).cwiseMin(Eigen::Vector2d(kReach_m, kReach_m));
+      bounds.extend(Eigen::Vector2d(std::abs(kept.x()), kept.y())).extend(Eigen::Vector2d(-std::abs(kept.x()), kept.y()));
+    }
+  bounds.extend(bounds.min() - Eigen::Vector2d::Constant(0.05)).extend(bounds.max() + Eigen::Vector2d::Constant(0.05));
+  const double s = kScale_px_per_m;
+  const int w = static_cast<int>(bounds.sizes().x() * s + 2 * kMargin_px);
+  const int h = static_cast<int>(bounds.sizes().y() * s + 2 * kMargin_px + kTitle_px);
+  PngCanvas canvas(w, h);
+  cairo_t* cr = *canvas;
+  // Seen from above with the robot's heading up: its left is the picture's left.
+  const auto px = [&](const Eigen::Vector2d& p) {
+    return Point{kMargin_px + (bounds.max().x() - p.x()) * s, kTitle_px + kMargin_px + (bounds.max().y() - p.y()) * s};
+  };
+  const auto [ox, oy] = px(Eigen::Vector2d::Zero());
+  cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+  cairo_arc(cr, ox, oy, arm.base_radius_m * s, 0, 2 * kPi);
+  cairo_fill(cr);
+  // The arm's line across the workspace, and the grab zone around its centre.
+  const auto [ix, iy] = px({0, centre_m - arm::kWorkspaceWidth_m / 2});
+  const auto [jx, jy] = px({0, centre_m + arm::kWorkspaceWidth_m / 2});
+  cairo_set_source_rgb(cr, 0.2, 0.6, 0.2);
+  cairo_set_line_width(cr, 1.5);
+  cairo_move_to(cr, ix, iy);
+  cairo_line_to(cr, jx, jy);
+  cairo_stroke(cr);
+  const auto [zx, zy] = px({kZoneAcross_m / 2, centre_m + kZoneAlong_m / 2});
+  cairo_rectangle(cr, zx, zy, kZoneAcross_m * s, kZoneAlong_m * s);
+  cairo_stroke(cr);
+  cairo_save(cr);
+  cairo_rectangle(cr, kMargin_px, kTitle_px + kMargin_px, bounds.sizes().x() * s, bounds.sizes().y() * s);
+  cairo_clip(cr);
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    if (paths[r].empty()) continue;
+    std::vector<Point> path;
+    for (const Eigen::Vector2d& p : paths[r]) path.push_back(px(p));
+    pathColour(cr, runs[r], runs.size());
+    strokePath(cr, path);
+    endDots(cr, path, runs.size() > 1 ? 3 : 5);
+  }
+  cairo_restore(cr);
+  const double bar_y = h - kMargin_px / 2;
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_move_to(cr, kMargin_px, bar_y);
+  cairo_line_to(cr, kMargin_px + 0.1 * s, bar_y);
+  cairo_stroke(cr);
+  text(cr, kMargin_px + 0.1 * s + 8, bar_y + 4, "10 cm");
+  text(cr, kMargin_px, 24, titled(title, runs), 15);
+  text(cr, kMargin_px, 42, "the can from above in the robot's frame, heading up (start green, end red)", 11);
+  text(cr, kMargin_px, 56, "the arm's line across the workspace and the 3\" x 12\" grab zone green; the body grey", 11);
   canvas.write(out);
 }
 

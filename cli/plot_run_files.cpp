@@ -50,10 +50,17 @@ RunTrace readTrace(const std::string& path) {
     return static_cast<std::size_t>(at - header.begin());
   };
   RunTrace t;
-  const std::pair<std::vector<double>*, std::size_t> wanted[] = {
+  std::vector<std::pair<std::vector<double>*, std::size_t>> wanted = {
       {&t.time_s, column("time_s")},         {&t.base_x_m, column("base_x_m")}, {&t.base_y_m, column("base_y_m")},
       {&t.base_yaw_rad, column("base_yaw_rad")}, {&t.hand_x_m, column("hand_x_m")}, {&t.hand_y_m, column("hand_y_m")},
       {&t.hand_z_m, column("hand_z_m")}};
+  // Every can column pair <can>.x_m, <can>.y_m.
+  const std::string suffix = ".x_m";
+  for (std::size_t c = 0; c < header.size(); ++c)
+    if (header[c].size() > suffix.size() && header[c].ends_with(suffix))
+      t.cans.push_back({header[c].substr(0, header[c].size() - suffix.size()), {}, {}});
+  for (RunTrace::CanPath& can : t.cans)
+    wanted.insert(wanted.end(), {{&can.x_m, column(can.name + ".x_m")}, {&can.y_m, column(can.name + ".y_m")}});
   for (std::size_t i = 1; i < text.size(); ++i) {
     const std::vector<std::string> fields = split(text[i]);
     if (fields.size() != header.size())
@@ -62,15 +69,6 @@ RunTrace readTrace(const std::string& path) {
     for (const auto& [values, c] : wanted) values->push_back(number(path, i + 1, fields[c]));
   }
   if (t.time_s.empty()) throw InputError(path, 0, "has no rows: the trial recorded nothing");
-  const std::vector<std::string> first = split(text[1]), last = split(text.back());
-  for (std::size_t c = 0; c < header.size(); ++c) {
-    const std::string suffix = ".x_m";
-    if (header[c].size() <= suffix.size() || !header[c].ends_with(suffix)) continue;
-    const std::string name = header[c].substr(0, header[c].size() - suffix.size());
-    const std::size_t y = column(name + ".y_m");
-    t.cans.push_back({name, number(path, 2, first[c]), number(path, 2, first[y]),
-                      number(path, text.size(), last[c]), number(path, text.size(), last[y])});
-  }
   return t;
 }
 

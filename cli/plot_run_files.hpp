@@ -12,12 +12,12 @@ namespace herbert::cli {
 /// The trace's base and fingertip columns, one entry per row; world frame, SI units.
 struct RunTrace {
   std::vector<double> time_s, base_x_m, base_y_m, base_yaw_rad, hand_x_m, hand_y_m, hand_z_m;
-  /// Each can's place on the floor plan in the first and the last row.
-  struct CanEnds {
+  /// Each can's place on the floor plan, one entry per row.
+  struct CanPath {
     std::string name;
-    double first_x_m = 0, first_y_m = 0, last_x_m = 0, last_y_m = 0;
+    std::vector<double> x_m, y_m;
   };
-  std::vector<CanEnds> cans;
+  std::vector<CanPath> cans;
 };
 
 /// control.csv: each row holds from its time until the next row's.

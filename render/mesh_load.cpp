@@ -6,6 +6,8 @@
 #include <assimp/Importer.hpp>
 #include <stdexcept>
 
+#include "render/mesh_file.hpp"
+
 namespace herbert::render {
 namespace {
 
@@ -39,10 +41,11 @@ void addNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
 }  // namespace
 
 MeshData loadMesh(const std::string& path, const Eigen::Vector3d& scale) {
+  if (const std::string problem = meshFileProblem(path); !problem.empty()) throw std::runtime_error(problem);
   Assimp::Importer importer;
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, kCreaseAngleDeg);
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_GenSmoothNormals |
-                                                     aiProcess_SortByPType);
+                                                     aiProcess_SortByPType | aiProcess_ValidateDataStructure);
   if (scene == nullptr || scene->mRootNode == nullptr)
     throw std::runtime_error(path + ": cannot read mesh: " + importer.GetErrorString());
   MeshData out;

@@ -28,6 +28,11 @@
 #              | out_slightly_down | down_slightly_out
 #         fingers: open | close | hold (both wires) | none (neither wire)
 #       each step sets at least one command; the others keep their latched value.
+#   experiment:                     optional, for herbert batch and herbert report
+#     trials: 40                      the default batch size
+#     report: {rate: 0.9, trials: 40, source: "report 3.4"}   the report's figure, or
+#     baseline: {successes: 17, trials: 20}                   a measured one (not both)
+#     min_rate_for_regression: 0.8    herbert batch exits 3 below this rate
 #
 # This one (worlds/lab.yaml: a bench 0.75 m high whose south edge is at y = 1.2, one can on it
 # at (0, 1.35)): drive 0.2 m up to the bench so the can sits at the arm's workspace centre

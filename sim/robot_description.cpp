@@ -1,14 +1,13 @@
 #include "sim/robot_description.hpp"
 
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 #include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -16,6 +15,7 @@
 
 #include "sim/arm_kinematics.hpp"
 #include "sim/input_error.hpp"
+#include "sim/world_mesh.hpp"
 
 namespace herbert::robot {
 
@@ -38,6 +38,51 @@ std::vector<std::string> requiredJoints() {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// Bounds on numbers that parse but describe no robot; they catch typing errors (grams written
+/// as kilograms, millimetres as metres), not design choices. Herbert weighs 40 kg in all and
+/// stands 1.2 m tall.
+constexpr double kHeaviestLink_kg = 1000.0;
+/// No part of a robot, and no joint offset, exceeds this; it also bounds inertias
+/// (a body of mass m within this size has principal moments at most m * size^2).
+constexpr double kLargestLink_m = 10.0;
+/// Mesh scale factors outside this turn millimetre meshes into kilometres, or into dust.
+constexpr double kMinMeshScale = 1e-4, kMaxMeshScale = 1e4;
+/// A URDF is a few tens of kB (Herbert's is 16 kB); larger files are not robots.
+constexpr std::uintmax_t kMaxUrdfBytes = 16u << 20;
+/// TinyXML parses nested elements by recursion; URDF nests 5 deep, so deeper files are refused
+/// before they can exhaust the stack.
+constexpr int kDeepestXml = 64;
+
+/// How deep `text`'s elements nest, as TinyXML would recurse into them: every start tag opens
+/// a level, every end tag closes one; quoted attribute values, comments, CDATA and declarations
+/// open none. Mismatched tags only make it an overestimate (TinyXML then fails anyway).
+int xmlDepth(const std::string& text) {
+  int depth = 0, deepest = 0;
+  std::size_t i = 0;
+  while ((i = text.find('<', i)) != std::string::npos) {
+    const char* skip_to = nullptr;  // the end of a comment or CDATA section starting here
+    for (const auto& [open, close] : {std::pair{"<!--", "-->"}, std::pair{"<![CDATA[", "]]>"}})
+      if (text.compare(i, std::strlen(open), open) == 0) skip_to = close;
+    if (skip_to) {
+      i = text.find(skip_to, i);
+      continue;
+    }
+    const char kind = i + 1 < text.size() ? text[i + 1] : '\0';
+    std::size_t end = i + 1;  // the tag's '>', outside quotes
+    for (char quote = 0; end < text.size(); ++end) {
+      const char c = text[end];
+      if (quote) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') quote = c;
+      else if (c == '>') break;
+    }
+    if (kind == '/') depth = std::max(0, depth - 1);
+    else if (kind != '!' && kind != '?' && kind != '<' && text[end - 1] != '/') deepest = std::max(deepest, ++depth);
+    i = end;
+  }
+  return deepest;
+}
 
 /// Reads the URDF's XML once more with line numbers and checks what urdfdom does not.
 class Checker {
@@ -101,9 +146,19 @@ class Checker {
 
   void origin(const TiXmlElement& parent) const {
     if (const TiXmlElement* o = parent.FirstChildElement("origin")) {
-      numbers(*o, "xyz", 3, "0 0 0");
+      for (double v : numbers(*o, "xyz", 3, "0 0 0"))
+        if (std::abs(v) > kLargestLink_m)
+          fail(*o, "origin xyz must lie within " + std::to_string(int(kLargestLink_m)) + " m of its frame");
       numbers(*o, "rpy", 3, "0 0 0");
     }
+  }
+
+  /// A shape's length: > 0 and at most kLargestLink_m.
+  void length(const TiXmlElement& s, const char* name) const {
+    const double v = numbers(s, name, 1, nullptr)[0];
+    if (v <= 0.0 || v > kLargestLink_m)
+      fail(s, std::string("'") + name + "' of <" + s.Value() + "> must be > 0 and <= " +
+                  std::to_string(int(kLargestLink_m)) + " m");
   }
 
   void link(const TiXmlElement& e) {
@@ -136,7 +191,10 @@ class Checker {
     origin(e);
     const TiXmlElement* mass = e.FirstChildElement("mass");
     if (!mass) fail(e, "<inertial> needs a <mass>");
-    if (numbers(*mass, "value", 1, nullptr)[0] <= 0.0) fail(*mass, "mass must be a finite number > 0 kg");
+    const double mass_kg = numbers(*mass, "value", 1, nullptr)[0];
+    if (mass_kg <= 0.0) fail(*mass, "mass must be a finite number > 0 kg");
+    if (mass_kg > kHeaviestLink_kg)
+      fail(*mass, "mass must be at most " + std::to_string(int(kHeaviestLink_kg)) + " kg (grams written as kg?)");
     const TiXmlElement* in = e.FirstChildElement("inertia");
     if (!in) fail(e, "<inertial> needs an <inertia>");
     auto get = [&](const char* n) { return numbers(*in, n, 1, nullptr)[0]; };
@@ -148,30 +206,36 @@ class Checker {
     const double slack = 1e-9 * p.sum();
     if (p[0] + p[1] < p[2] - slack || p[0] + p[2] < p[1] - slack || p[1] + p[2] < p[0] - slack)
       fail(*in, "inertia violates the triangle inequality (each principal moment must be <= the sum of the others)");
+    if (p.maxCoeff() > mass_kg * kLargestLink_m * kLargestLink_m)
+      fail(*in, "inertia too large for the mass: a principal moment above mass * (" +
+                    std::to_string(int(kLargestLink_m)) + " m)^2 belongs to no robot link");
   }
 
   void shape(const std::string& link_name, const TiXmlElement& s, bool collision) {
     const std::string kind = s.Value();
     if (kind == "box") {
       for (double v : numbers(s, "size", 3, nullptr))
-        if (v <= 0.0) fail(s, "box size must be three numbers > 0 m");
+        if (v <= 0.0 || v > kLargestLink_m)
+          fail(s, "box size must be three numbers > 0 and <= " + std::to_string(int(kLargestLink_m)) + " m");
     } else if (kind == "cylinder") {
-      number(s, "radius", 1e-6, "> 0 m");
-      number(s, "length", 1e-6, "> 0 m");
+      length(s, "radius");
+      length(s, "length");
     } else if (kind == "sphere") {
-      number(s, "radius", 1e-6, "> 0 m");
+      length(s, "radius");
     } else if (kind == "mesh") {
       if (collision) fail(s, "collision shapes must be primitives (box, cylinder, sphere); meshes are for visuals");
       const fs::path given = attribute(s, "filename");
       const fs::path full = given.is_absolute() ? given : fs::path(file_).parent_path() / given;
       std::error_code ec;
       if (!fs::is_regular_file(full, ec)) fail(s, "mesh file not found: '" + full.string() + "'");
-      Assimp::Importer importer;
-      const aiScene* scene = importer.ReadFile(full.string(), aiProcess_Triangulate);
-      bool has_faces = false;
-      for (unsigned i = 0; scene && i < scene->mNumMeshes; ++i) has_faces |= scene->mMeshes[i]->mNumFaces > 0;
-      if (!has_faces) fail(s, "cannot read the mesh '" + full.string() + "' (assimp: " + importer.GetErrorString() + ")");
-      if (s.Attribute("scale")) numbers(s, "scale", 3, nullptr);
+      try {
+        world::readTriangleMesh(full.string());
+      } catch (const world::MeshError& e) {
+        fail(s, e.what());
+      }
+      if (s.Attribute("scale"))
+        for (double v : numbers(s, "scale", 3, nullptr))
+          if (v < kMinMeshScale || v > kMaxMeshScale) fail(s, "mesh scale must be three numbers from 1e-4 to 1e4");
       out_.meshes[link_name].push_back(full.string());
     } else {
       fail(s, "unknown shape <" + kind + "> (expected box, cylinder, sphere or mesh)");
@@ -207,8 +271,10 @@ class Checker {
       if (!l) fail(e, "a " + type + " joint needs a <limit>");
       const double lower = numbers(*l, "lower", 1, "0")[0], upper = numbers(*l, "upper", 1, "0")[0];
       if (lower > upper) fail(*l, "joint limit lower must be <= upper");
-      if (numbers(*l, "effort", 1, nullptr)[0] < 0.0) fail(*l, "joint effort must be >= 0");
-      if (numbers(*l, "velocity", 1, nullptr)[0] < 0.0) fail(*l, "joint velocity must be >= 0");
+      // Effort 0 marks a passive joint (Herbert's parallelogram links); a joint that may not move
+      // at all is a fixed joint, so its velocity limit must be > 0.
+      if (numbers(*l, "effort", 1, nullptr)[0] < 0.0) fail(*l, "joint effort must be >= 0 (0: a passive joint)");
+      if (numbers(*l, "velocity", 1, nullptr)[0] <= 0.0) fail(*l, "joint velocity limit must be > 0");
     }
     if (const TiXmlElement* d = e.FirstChildElement("dynamics")) {
       if (numbers(*d, "damping", 1, "0")[0] < 0.0) fail(*d, "joint damping must be >= 0");
@@ -248,9 +314,13 @@ RobotDescription loadRobot(const std::string& path) {
   const std::string file = fs::weakly_canonical(fs::path(path), ec).string();
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "cannot open the file");
+  if (fs::file_size(path, ec) > kMaxUrdfBytes && !ec)
+    throw InputError(path, 0, "the file is larger than " + std::to_string(kMaxUrdfBytes >> 20) + " MiB; no URDF is");
   std::stringstream text;
   text << in.rdbuf();
   if (text.str().find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path, 0, "the file is empty");
+  if (xmlDepth(text.str()) > kDeepestXml)
+    throw InputError(path, 0, "XML elements nest more than " + std::to_string(kDeepestXml) + " deep; a URDF nests 5");
 
   TiXmlDocument doc;
   doc.Parse(text.str().c_str());

@@ -1,7 +1,9 @@
 #pragma once
 // Herbert's URDF, read with urdfdom and checked beyond what urdfdom checks: masses and inertias
-// finite and positive with the triangle inequality, limits ordered, every mesh present and
-// readable by assimp, every sensor frame of the report present. Errors carry the XML line.
+// finite, positive and of a size a robot link can have, with the triangle inequality; shapes
+// and joint offsets within 10 m; limits ordered with a velocity > 0; damping and friction
+// >= 0; every mesh present, OBJ and readable by assimp (render/mesh_file.hpp); every sensor
+// frame of the report present. Errors carry the XML line.
 
 #include <Eigen/Core>
 #include <map>

@@ -26,6 +26,9 @@ constexpr double kMinPhysicsRateHz = 30.0;
 constexpr double kMaxPhysicsRateHz = 2000.0;
 /// A day of simulated time: far beyond any experiment of the report (a run is about 2 minutes).
 constexpr double kMaxDurationS = 86400.0;
+/// Start positions and areas lie within this of the world's origin, as every coordinate of a
+/// world does (sim/world_load_context.hpp, kFarthest_m: 2 km).
+const yaml::Range kPosition{-2000.0, 2000.0};
 
 /// The name becomes the default results directory (results/<name>), so it must be one plain
 /// path component.
@@ -45,9 +48,9 @@ std::string readName(const yaml::Value& value) {
 
 /// A rectangle on the floor given as `min_m: [x, y]` and `max_m: [x, y]`.
 std::pair<Eigen::Vector2d, Eigen::Vector2d> readRectangle(yaml::Map& map) {
-  const Eigen::Vector2d min_m = map.required("min_m").vector<2>();
+  const Eigen::Vector2d min_m = map.required("min_m").vector<2>(kPosition);
   const yaml::Value max_value = map.required("max_m");
-  const Eigen::Vector2d max_m = max_value.vector<2>();
+  const Eigen::Vector2d max_m = max_value.vector<2>(kPosition);
   if (max_m.x() < min_m.x() || max_m.y() < min_m.y())
     max_value.fail("expected max_m at least min_m in x and in y");
   return {min_m, max_m};
@@ -75,7 +78,7 @@ StartPose readStart(const yaml::Value& value) {
   if (at && region) region->fail("expected either at_m or region, not both");
   if (!at && !region) map.fail("expected at_m: [x, y] or region: {min_m: [x, y], max_m: [x, y]}");
   if (at) {
-    start.at_m = at->vector<2>();
+    start.at_m = at->vector<2>(kPosition);
   } else {
     yaml::Map rect(*region);
     const auto [min_m, max_m] = readRectangle(rect);
@@ -119,13 +122,20 @@ std::pair<std::string, yaml::Value> readTagged(yaml::Map& map, const std::vector
 
 SuccessCriterion readSuccess(const yaml::Value& item) {
   yaml::Map map(item);
-  const auto [kind, value] = readTagged(map, {"can_held", "can_in_area", "robot_in_area"});
+  const auto [kind, value] = readTagged(map, {"can_held", "can_in_area", "robot_in_area", "can_in_grab_zone"});
   if (kind == "can_held") {
     yaml::Map m(value);
     CanHeld held;
     if (auto lift = m.optional("min_lift_m")) held.min_lift_m = lift->number(yaml::Range::positive());
     m.finish();
     return held;
+  }
+  if (kind == "can_in_grab_zone") {
+    yaml::Map m(value);
+    CanInGrabZone zone;
+    if (auto still = m.optional("still_s")) zone.still_s = still->number(yaml::Range::positive());
+    m.finish();
+    return zone;
   }
   const auto [min_m, max_m] = readArea(value);
   if (kind == "can_in_area") return CanInArea{min_m, max_m};
@@ -134,8 +144,16 @@ SuccessCriterion readSuccess(const yaml::Value& item) {
 
 FailureCriterion readFailure(const yaml::Value& item) {
   yaml::Map map(item);
-  const auto [kind, value] = readTagged(map, {"can_fallen"});
+  const auto [kind, value] = readTagged(map, {"can_fallen", "collision"});
   yaml::Map m(value);
+  if (kind == "collision") {
+    Collision collision;
+    collision.line = value.line();
+    if (auto except = m.optional("except"))
+      for (const auto& name : except->sequence(1)) collision.except.push_back(name.string());
+    m.finish();
+    return collision;
+  }
   CanFallen fallen;
   if (auto tilt = m.optional("tilt_deg")) fallen.tilt_rad = tilt->number({1e-9, 180.0}) * kRadPerDeg;
   m.finish();
@@ -271,6 +289,40 @@ ControllerDef readController(const yaml::Value& value, bool has_script) {
   return def;
 }
 
+/// A batch of more trials than this would run for weeks; a larger number is a typo.
+constexpr std::int64_t kMaxTrials = 1000000;
+
+/// `experiment: {trials, report: {rate, trials, source}, baseline: {successes, trials},
+/// min_rate_for_regression}`.
+ExperimentDef readExperiment(const yaml::Value& value) {
+  yaml::Map map(value);
+  ExperimentDef def;
+  if (auto v = map.optional("trials")) def.trials = v->integer(1, kMaxTrials);
+  if (auto v = map.optional("report")) {
+    yaml::Map m(*v);
+    ReportFigure figure;
+    figure.rate = m.required("rate").number({0.0, 1.0});
+    figure.trials = m.required("trials").integer(1, kMaxTrials);
+    figure.source = m.required("source").string();
+    m.finish();
+    def.report = figure;
+  }
+  if (auto v = map.optional("baseline")) {
+    if (def.report) v->fail("expected either report or baseline, not both: a baseline stands in for a missing figure");
+    yaml::Map m(*v);
+    Baseline baseline;
+    const yaml::Value successes = m.required("successes");
+    baseline.successes = successes.integer(0, kMaxTrials);
+    baseline.trials = m.required("trials").integer(1, kMaxTrials);
+    if (baseline.successes > baseline.trials) successes.fail("expected successes no more than trials");
+    m.finish();
+    def.baseline = baseline;
+  }
+  if (auto v = map.optional("min_rate_for_regression")) def.min_rate_for_regression = v->number({0.0, 1.0});
+  map.finish();
+  return def;
+}
+
 }  // namespace
 
 ScenarioDef loadScenario(const std::string& path) {
@@ -303,6 +355,7 @@ ScenarioDef loadScenario(const std::string& path) {
   if (auto v = map.optional("unit_seed")) def.unit_seed = v->unsignedInteger();
   if (auto v = map.optional("sensor_faults")) def.sensor_faults = readFaults(*v);
   if (auto v = map.optional("sensors")) def.sensor_ranges = readSensorRanges(*v);
+  if (auto v = map.optional("experiment")) def.experiment = readExperiment(*v);
   map.finish();
   return def;
 }

@@ -47,13 +47,26 @@ struct CanInArea {
 struct RobotInArea {
   std::optional<Eigen::Vector2d> min_m, max_m;
 };
+/// Once the base, having moved, has stood still for `still_s`: some can's centre lies in the
+/// arm's grab zone (4.4, figure 4-19: 3" across the arm's plane by 12" along it, centred in the
+/// workspace 20" beyond the robot's edge). Judged once, at that first rest: success or failure.
+struct CanInGrabZone {
+  double still_s = 3.0;  ///< chosen: longer than a striper sweep (1.1 s) plus a base command
+};
 /// Failure: any can tilts more than this from upright.
 struct CanFallen {
   double tilt_rad = 0.7853981633974483;  ///< 45 degrees
 };
 
-using SuccessCriterion = std::variant<CanHeld, CanInArea, RobotInArea>;
-using FailureCriterion = std::variant<CanFallen>;
+/// Failure: a robot link touches a fixed part of the world other than the floor (5.4: "no box
+/// hit", "never grazes the frame"); the parts named in `except` may be touched (the arm's bench).
+struct Collision {
+  std::vector<std::string> except;  ///< world objects ("bench_1") or parts ("bench_1/top")
+  int line = 0;                      ///< where it stands, for a name the world lacks
+};
+
+using SuccessCriterion = std::variant<CanHeld, CanInArea, RobotInArea, CanInGrabZone>;
+using FailureCriterion = std::variant<CanFallen, Collision>;
 
 /// Overrides of the sensors' nominal ranges (for the white reference sheet), m; unset = the
 /// report's figures (sensors/ir_ring.hpp, sensors/hand_sensors.hpp).
@@ -70,6 +83,26 @@ struct ControllerDef {
   std::vector<std::string> boards_off;    ///< board names, as `herbert wiring` prints them
   std::vector<std::string> levels_off;    ///< level names
   std::vector<std::string> failed_wires;  ///< wires cut from the start: they deliver nothing
+};
+
+/// The report's figure for an experiment: `rate` of `trials` succeeded ("report 3.4, swivel").
+struct ReportFigure {
+  double rate = 0.0;
+  std::int64_t trials = 0;
+  std::string source;
+};
+/// A measured baseline, for experiments the report gives no figure for.
+struct Baseline {
+  std::int64_t successes = 0;
+  std::int64_t trials = 0;
+};
+/// How a scenario is run as an experiment (`herbert batch`, `herbert report`); all optional.
+struct ExperimentDef {
+  std::optional<std::int64_t> trials;  ///< the batch size `herbert batch` runs without --trials
+  std::optional<ReportFigure> report;  ///< at most one of report and baseline
+  std::optional<Baseline> baseline;
+  /// `herbert batch` exits 3 below this success rate when no --min-success is given.
+  std::optional<double> min_rate_for_regression;
 };
 
 struct ScenarioDef {
@@ -93,6 +126,7 @@ struct ScenarioDef {
   std::uint64_t unit_seed = 1;
   sensors::SensorFaults sensor_faults;    ///< names checked against sensors/sensor_names.hpp
   SensorRanges sensor_ranges;
+  ExperimentDef experiment;
 };
 
 /// Loads and checks a scenario file; the world and robot files it names must exist (the trial

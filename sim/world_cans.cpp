@@ -11,13 +11,19 @@ namespace {
 /// A can must be no bigger than anything a table holds; the limits only catch typing errors.
 constexpr double kLargestCan_m = 1.0;
 constexpr double kHeaviestCan_kg = 10.0;
+/// Below 5 mm a can is thinner than Bullet's collision margin (4 mm) and falls through what it
+/// stands on; a soda can is 33 mm in radius.
+constexpr double kSmallestCan_m = 0.005;
+/// Below a gram (a soda can is 15 g) the 40 kg robot pushing it is a mass ratio over 10^4,
+/// beyond which Bullet's contact solver jitters.
+constexpr double kLightestCan_kg = 0.001;
 constexpr std::int64_t kMostCans = 1000;
 
 void readBody(yaml::Map& map, CanDefaults& body) {
-  const yaml::Range size{std::numeric_limits<double>::min(), kLargestCan_m};
+  const yaml::Range size{kSmallestCan_m, kLargestCan_m};
   if (const auto v = map.optional("radius_m")) body.radius_m = v->number(size);
   if (const auto v = map.optional("height_m")) body.height_m = v->number(size);
-  if (const auto v = map.optional("mass_kg")) body.mass_kg = v->number({std::numeric_limits<double>::min(), kHeaviestCan_kg});
+  if (const auto v = map.optional("mass_kg")) body.mass_kg = v->number({kLightestCan_kg, kHeaviestCan_kg});
 }
 
 /// True if the rectangle of centres [min_m, max_m], each with `reach_m` around it, lies on the
@@ -78,7 +84,7 @@ void readCan(const yaml::Value& item, const CanDefaults& defaults, LoadContext& 
   if (at_value) {
     if (count_value) count_value->fail("count is for drawn cans; a can with at_m is a single fixed can");
     if (region_value) region_value->fail("region is for drawn cans; a can with at_m stands at that point");
-    const Eigen::Vector2d xy = at_value->vector<2>();
+    const Eigen::Vector2d xy = at_value->vector<2>(kPosition);
     can.at_m = Eigen::Vector3d(xy.x(), xy.y(), z_m);
     const auto c = corners(footprintOfCan(can, *can.at_m));
     if (surface) {

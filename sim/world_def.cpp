@@ -29,6 +29,12 @@ constexpr double kStrongestEarthField_ut = 100.0;
 constexpr double kMostRebarNodes = 1e6;
 /// Friction coefficients above 2 are no material of an office.
 constexpr double kHighestFriction = 2.0;
+/// A steel filing cabinet is about 20 A m^2 and a ceiling beam 50 (office.yaml); a whole steel
+/// column is some thousands. Stronger dipoles are typing errors.
+constexpr double kStrongestIron_am2 = 1e4;
+/// Intensities are relative to an ordinary ceiling lamp; a hundred of them in one is a stage
+/// floodlight, not an office light.
+constexpr double kBrightestLight = 100.0;
 
 const yaml::Range kUnit{0.0, 1.0};
 
@@ -81,7 +87,7 @@ void readDoorway(const yaml::Value& item, LoadContext& context, WallPlan& plan, 
   Doorway door;
   door.name = context.claimName(map.required("name"));
   const yaml::Value at_value = map.required("at_m");
-  const Eigen::Vector2d at = at_value.vector<2>();
+  const Eigen::Vector2d at = at_value.vector<2>(kPosition);
   door.width_m = kDoorWidth_m;
   if (const auto v = map.optional("width_m")) door.width_m = v->number(yaml::Range::positive());
   door.height_m = kDoorHeight_m;
@@ -140,10 +146,11 @@ void readIron(const yaml::Value& item, LoadContext& context) {
   yaml::Map map(item);
   IronDef iron;
   iron.name = context.claimName(map.required("name"));
-  iron.at_m = map.required("at_m").vector<3>();
-  iron.moment_am2 = map.required("moment_am2").number(yaml::Range::positive());
+  iron.at_m = map.required("at_m").vector<3>(kPosition);
+  iron.moment_am2 = map.required("moment_am2").number({std::numeric_limits<double>::min(), kStrongestIron_am2});
   if (const auto v = map.optional("direction")) {
-    const Eigen::Vector3d d = v->vector<3>();
+    // Components beyond 1e6 would overflow the norm's squares to infinity.
+    const Eigen::Vector3d d = v->vector<3>({-1e6, 1e6});
     if (d.norm() == 0.0) v->fail("expected a direction, not [0, 0, 0]");
     iron.direction = d.normalized();
   }
@@ -156,8 +163,8 @@ void readRebar(const yaml::Value& value, WorldDef& def) {
   RebarDef rebar;
   const yaml::Value spacing = map.required("spacing_m");
   rebar.spacing_m = spacing.number(yaml::Range::positive());
-  if (const auto v = map.optional("depth_m")) rebar.depth_m = v->number(yaml::Range::nonNegative());
-  rebar.moment_am2 = map.required("moment_am2").number(yaml::Range::positive());
+  if (const auto v = map.optional("depth_m")) rebar.depth_m = v->number({0.0, kFarthest_m});
+  rebar.moment_am2 = map.required("moment_am2").number({std::numeric_limits<double>::min(), kStrongestIron_am2});
   if (map.has("min_m") || map.has("max_m")) {
     const Rectangle r = readRectangle(map);
     rebar.min_m = r.min_m;
@@ -181,8 +188,8 @@ void readLight(const yaml::Value& item, LoadContext& context) {
   LightDef light;
   light.name = context.claimName(map.required("name"));
   const yaml::Value at = map.required("at_m");
-  light.at_m = at.vector<3>();
-  light.intensity = map.required("intensity").number(yaml::Range::positive());
+  light.at_m = at.vector<3>(kPosition);
+  light.intensity = map.required("intensity").number({std::numeric_limits<double>::min(), kBrightestLight});
   light.ir_fraction = map.required("ir_fraction").number(kUnit);
   map.finish();
   if (light.at_m.z() <= 0.0 || light.at_m.z() > context.def.wall_height_m)

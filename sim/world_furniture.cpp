@@ -19,6 +19,12 @@ constexpr LeggedDefaults kDesk{0.03, 0.05, 0.02};
 /// A bookcase of 18 mm board with three shelves between its bottom and top (not given).
 constexpr double kShelfPanel_m = 0.018;
 constexpr int kShelfBoards = 3;
+/// Every length of a piece of furniture: at least 1 mm (thinner solids fall inside Bullet's
+/// collision margin and let cans through) and at most 100 m (no office object is longer; the
+/// rooms bound it anyway, this keeps the arithmetic before that check finite).
+const yaml::Range kPartLength{1e-3, 100.0};
+/// Mesh scale factors outside this turn millimetre meshes into kilometres, or into dust.
+const yaml::Range kMeshScale{1e-4, 1e4};
 
 /// Where the item stands and what it is made of, common to all kinds.
 struct Placement {
@@ -50,23 +56,23 @@ Surface top(const Placement& at, double height_m, const Eigen::Vector2d& size_m)
 }
 
 /// Length along x, depth along y, height: each positive.
-Eigen::Vector3d readSize(yaml::Map& map) { return map.required("size_m").vector<3>(yaml::Range::positive()); }
+Eigen::Vector3d readSize(yaml::Map& map) { return map.required("size_m").vector<3>(kPartLength); }
 
 double optionalLength(yaml::Map& map, const std::string& key, double fallback) {
   const auto v = map.optional(key);
-  return v ? v->number(yaml::Range::positive()) : fallback;
+  return v ? v->number(kPartLength) : fallback;
 }
 
 void legged(yaml::Map& map, const Placement& at, const LeggedDefaults& d, std::vector<StaticPart>& parts,
             std::optional<Surface>& surface) {
   const yaml::Value size_value = map.required("size_m");
-  const Eigen::Vector3d size = size_value.vector<3>(yaml::Range::positive());
+  const Eigen::Vector3d size = size_value.vector<3>(kPartLength);
   const auto top_value = map.optional("top_thickness_m");
-  const double top_m = top_value ? top_value->number(yaml::Range::positive()) : d.top_thickness_m;
+  const double top_m = top_value ? top_value->number(kPartLength) : d.top_thickness_m;
   const auto leg_value = map.optional("leg_width_m");
-  const double leg_m = leg_value ? leg_value->number(yaml::Range::positive()) : d.leg_width_m;
+  const double leg_m = leg_value ? leg_value->number(kPartLength) : d.leg_width_m;
   const auto inset_value = map.optional("leg_inset_m");
-  const double inset_m = inset_value ? inset_value->number(yaml::Range::nonNegative()) : d.leg_inset_m;
+  const double inset_m = inset_value ? inset_value->number({0.0, kPartLength.max}) : d.leg_inset_m;
   if (top_m >= size.z())
     (top_value ? *top_value : size_value).fail("expected the top thickness below the height (size_m[2])");
   if (2 * (leg_m + inset_m) >= std::min(size.x(), size.y()))
@@ -85,7 +91,7 @@ void legged(yaml::Map& map, const Placement& at, const LeggedDefaults& d, std::v
 /// An open bookcase facing -y (local): two sides, a back, a bottom, a top and inner boards.
 void shelf(yaml::Map& map, const Placement& at, std::vector<StaticPart>& parts, std::optional<Surface>& surface) {
   const yaml::Value size_value = map.required("size_m");
-  const Eigen::Vector3d size = size_value.vector<3>(yaml::Range::positive());
+  const Eigen::Vector3d size = size_value.vector<3>(kPartLength);
   const auto boards_value = map.optional("boards");
   const int boards = boards_value ? static_cast<int>(boards_value->integer(0, 20)) : kShelfBoards;
   const double p = optionalLength(map, "panel_thickness_m", kShelfPanel_m);
@@ -108,8 +114,7 @@ void mesh(yaml::Map& map, const Placement& at, std::vector<StaticPart>& parts) {
   const std::string path = path_value.existingPath();
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
   if (const auto s = map.optional("scale"))
-    scale = s->isSequence() ? s->vector<3>(yaml::Range::positive())
-                            : Eigen::Vector3d::Constant(s->number(yaml::Range::positive()));
+    scale = s->isSequence() ? s->vector<3>(kMeshScale) : Eigen::Vector3d::Constant(s->number(kMeshScale));
   TriangleMesh triangles;
   try {
     triangles = readTriangleMesh(path);
@@ -139,7 +144,7 @@ void readFurniture(const yaml::Value& item, LoadContext& context) {
   at.line = item.line();
   const std::string kind = map.required("kind").oneOf({"table", "bench", "desk", "shelf", "box", "pedestal", "mesh"});
   const yaml::Value at_value = map.required("at_m");
-  const Eigen::Vector2d xy = at_value.vector<2>();
+  const Eigen::Vector2d xy = at_value.vector<2>(kPosition);
   const auto yaw_value = map.optional("yaw_deg");
   const double yaw = yaw_value ? readDegrees(*yaw_value) : 0.0;
   at.material = context.material(map.required("material"));
@@ -160,8 +165,8 @@ void readFurniture(const yaml::Value& item, LoadContext& context) {
     surface = top(at, size.z(), size.head<2>());
   }
   if (kind == "pedestal") {
-    const double diameter = map.required("diameter_m").number(yaml::Range::positive());
-    const double height = map.required("height_m").number(yaml::Range::positive());
+    const double diameter = map.required("diameter_m").number(kPartLength);
+    const double height = map.required("height_m").number(kPartLength);
     StaticPart p;
     p.object = at.name;
     p.name = at.name + "/body";

@@ -69,9 +69,9 @@ double readDegrees(const yaml::Value& value, double min_deg, double max_deg) {
 
 Rectangle readRectangle(yaml::Map& map) {
   Rectangle r;
-  r.min_m = map.required("min_m").vector<2>();
+  r.min_m = map.required("min_m").vector<2>(kPosition);
   const yaml::Value max_value = map.required("max_m");
-  r.max_m = max_value.vector<2>();
+  r.max_m = max_value.vector<2>(kPosition);
   if (!(r.max_m.array() > r.min_m.array()).all()) max_value.fail("expected max_m above min_m in both x and y");
   return r;
 }

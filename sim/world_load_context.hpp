@@ -13,6 +13,12 @@
 namespace herbert::world {
 
 inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+/// Every coordinate of a world lies within this of its origin: a building a few kilometres
+/// across. Beyond it Bullet's double-precision contacts and the compass's dipole sums
+/// (distance cubed) lose the millimetres the senses need; nothing of an office is that far.
+inline constexpr double kFarthest_m = 2000.0;
+/// Positions: finite and within kFarthest_m of the origin on every axis.
+inline const yaml::Range kPosition{-kFarthest_m, kFarthest_m};
 
 struct LoadContext {
   WorldDef def;

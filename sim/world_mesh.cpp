@@ -4,6 +4,8 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include "render/mesh_file.hpp"
+
 namespace herbert::world {
 namespace {
 
@@ -30,13 +32,20 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
 }  // namespace
 
 TriangleMesh readTriangleMesh(const std::string& path) {
+  if (const std::string problem = render::meshFileProblem(path); !problem.empty()) throw MeshError(problem);
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  // ValidateDataStructure makes assimp refuse a scene whose face indices run past its vertices.
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
   if (scene == nullptr || scene->mRootNode == nullptr)
     throw MeshError("cannot read the mesh '" + path + "' (assimp: " + importer.GetErrorString() + ")");
   TriangleMesh mesh;
   collect(*scene, *scene->mRootNode, aiMatrix4x4(), mesh);
   if (mesh.triangles.empty()) throw MeshError("the mesh '" + path + "' holds no triangles");
+  // OBJ numbers are read as floats: "1e39" becomes infinity and "nan" NaN, which Bullet would
+  // take into its bounding volume tree.
+  for (const Eigen::Vector3d& v : mesh.vertices_m)
+    if (!v.allFinite()) throw MeshError("the mesh '" + path + "' has a vertex that is not a finite number");
   return mesh;
 }
 

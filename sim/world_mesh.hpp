@@ -17,7 +17,8 @@ struct TriangleMesh {
   std::vector<std::array<unsigned, 3>> triangles;  ///< indices into vertices_m
 };
 
-/// Why a mesh file cannot be used: assimp could not read it, or it holds no triangles.
+/// Why a mesh file cannot be used: not a format or size assimp is trusted with
+/// (render/mesh_file.hpp), assimp could not read or validate it, or it holds no triangles.
 class MeshError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -46,12 +46,39 @@ const BrokenFile kBrokenFiles[] = {
     {"scenario_unknown_level.yaml", 9},
     {"scenario_script_and_colony.yaml", 10},  // the script's first step
     {"scenario_unknown_wire.yaml", 8},
+    {"scenario_experiment_rate.yaml", 9},  // a percentage where a rate 0..1 belongs
+    {"scenario_baseline_over.yaml", 8},    // more successes than trials
     {"world_unknown_key.yaml", 11},
     {"world_negative_size.yaml", 14},
     {"world_unknown_material.yaml", 7},
     {"world_missing_key.yaml", 2},       // no home: reported at the top-level mapping
     {"world_wrong_type.yaml", 3},        // a word for north_deg
     {"world_material_no_albedo.yaml", 7},  // the IR sensors need every material's ir_albedo
+    // Bad numbers in good syntax; their reasons are checked in tests/sim/bad_numbers_test.cpp.
+    {"urdf_heavy_link.urdf", 7},
+    {"urdf_zero_velocity.urdf", 22},
+    {"urdf_huge_box.urdf", 16},
+    {"urdf_inertia_too_large.urdf", 106},
+    {"urdf_far_origin.urdf", 20},
+    {"urdf_negative_damping.urdf", 23},
+    {"urdf_mesh_format.urdf", 9},
+    {"urdf_deep_nesting.urdf", 0},
+    {"world_heavy_can.yaml", 12},
+    {"world_tiny_can.yaml", 12},
+    {"world_bright_light.yaml", 12},
+    {"world_strong_iron.yaml", 12},
+    {"world_far_iron.yaml", 12},
+    {"world_far_room.yaml", 11},
+    {"world_infinite_size.yaml", 12},
+    {"world_thin_part.yaml", 16},
+    {"world_mesh_format.yaml", 12},
+    {"world_mesh_scale.yaml", 12},
+    {"scenario_trace_faster.yaml", 8},
+    {"scenario_zero_trace.yaml", 7},
+    {"scenario_slow_physics.yaml", 7},
+    {"scenario_long_duration.yaml", 6},
+    {"scenario_far_start.yaml", 5},
+    {"scenario_zero_range.yaml", 8},
 };
 
 // Names the case in test output, instead of gtest's dump of its bytes.

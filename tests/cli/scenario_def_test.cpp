@@ -264,5 +264,38 @@ TEST_F(LoadScenario, SeedIsAWholeNumber) {
 
 TEST_F(LoadScenario, KeyWithoutValue) { expectError(withHeader("seed: ~\n"), 8, "has no value"); }
 
+TEST_F(LoadScenario, ExperimentBlock) {
+  const ScenarioDef none = load(withHeader(""));
+  EXPECT_FALSE(none.experiment.trials);
+  EXPECT_FALSE(none.experiment.report);
+  EXPECT_FALSE(none.experiment.baseline);
+  const ScenarioDef def = load(withHeader(
+      "experiment:\n"
+      "  trials: 40\n"
+      "  report: {rate: 0.9, trials: 40, source: \"report 3.4, swivel\"}\n"
+      "  min_rate_for_regression: 0.8\n"));
+  EXPECT_EQ(def.experiment.trials, 40);
+  ASSERT_TRUE(def.experiment.report);
+  EXPECT_EQ(def.experiment.report->rate, 0.9);
+  EXPECT_EQ(def.experiment.report->trials, 40);
+  EXPECT_EQ(def.experiment.report->source, "report 3.4, swivel");
+  EXPECT_EQ(def.experiment.min_rate_for_regression, 0.8);
+  const ScenarioDef measured = load(withHeader("experiment: {baseline: {successes: 17, trials: 20}}\n"));
+  ASSERT_TRUE(measured.experiment.baseline);
+  EXPECT_EQ(measured.experiment.baseline->successes, 17);
+  EXPECT_EQ(measured.experiment.baseline->trials, 20);
+}
+
+TEST_F(LoadScenario, ExperimentMistakes) {
+  expectError(withHeader("experiment: {trials: 0}\n"), 8, "from 1 to 1000000");
+  expectError(withHeader("experiment:\n  report: {rate: 1.5, trials: 40, source: x}\n"), 9, ">= 0 and <= 1");
+  expectError(withHeader("experiment:\n  report: {rate: 0.9, trials: 40}\n"), 9, "missing required key 'source'");
+  expectError(withHeader("experiment:\n  report: {rate: 0.9, trials: 40, source: x}\n  baseline: {successes: 1, trials: 2}\n"), 10,
+              "either report or baseline");
+  expectError(withHeader("experiment:\n  baseline: {successes: 3, trials: 2}\n"), 9, "no more than trials");
+  expectError(withHeader("experiment: {min_rate_for_regression: -0.1}\n"), 8, ">= 0 and <= 1");
+  expectError(withHeader("experiment: {figure: 0.9}\n"), 8, "unknown key 'figure'");
+}
+
 }  // namespace
 }  // namespace herbert::scenario

@@ -1,5 +1,6 @@
 herbert_test(sim_tests sim
   robot_description_test.cpp
+  bad_numbers_test.cpp
   robot_body_test.cpp
   arm_test.cpp
   grasp_test.cpp

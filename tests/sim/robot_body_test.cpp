@@ -25,7 +25,7 @@ TEST(RobotBody, MergedLinksKeepTheirMassAndFramesSitWhereTheUrdfSays) {
   robot::PlanarPose start{1.0, -2.0, M_PI / 2};
   test::Rig rig(test::emptyWorld(), start);
   const auto& body = rig.sim->body();
-  const auto compass = body.linkFrame("compass").translation();
+  const Eigen::Vector3d compass = body.linkFrame("compass").translation();  // a copy: the frame is a temporary
   EXPECT_NEAR(compass.z(), 24 * 0.0254, 1e-6);  // 5.1: compass about 24" up
   EXPECT_NEAR(compass.x(), 1.0, 1e-6);
   EXPECT_NEAR(compass.y(), -2.0, 1e-6);

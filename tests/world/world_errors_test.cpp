@@ -54,8 +54,8 @@ const BrokenWorld kBroken[] = {
                                           "     leaf: {hinge: -x, opens_to: -y, open_deg: 180, material: tile}}\n" + kHome,
      11, "does not fit in the room"},
     {"negative size", kHead + "furniture:\n  - {name: b, kind: box, at_m: [2, 2], size_m: [1, -0.5, 0.7], material: tile}\n" + kHome,
-     10, "greater than 0"},
-    {"zero mass", kHead + "cans:\n  - {name: c, at_m: [2, 2], mass_kg: 0, material: tile}\n" + kHome, 10, "greater than 0"},
+     10, ">= 0.001 and <= 100, got '-0.5'"},
+    {"zero mass", kHead + "cans:\n  - {name: c, at_m: [2, 2], mass_kg: 0, material: tile}\n" + kHome, 10, ">= 0.001 and <= 10, got '0'"},
     {"NaN position", kHead + "cans:\n  - {name: c, at_m: [.nan, 2], material: tile}\n" + kHome, 10, "finite number"},
     {"unknown material", kHead + "furniture:\n  - {name: b, kind: box, at_m: [2, 2], size_m: [1, 1, 1], material: marble}\n" + kHome,
      10, "unknown material 'marble'"},
@@ -83,7 +83,9 @@ const BrokenWorld kBroken[] = {
                              "    material: tile\n" + kHome,
      13, "cannot read the mesh"},
     {"mesh without triangles", kHead + "furniture:\n  - {name: m, kind: mesh, at_m: [2, 2], mesh: no_triangles.obj, material: tile}\n" + kHome,
-     10, "holds no triangles"},
+     10, "(assimp: Validation failed: Mesh  contains no faces)"},
+    {"mesh with a vertex at infinity", kHead + "furniture:\n  - {name: m, kind: mesh, at_m: [2, 2], mesh: nonfinite_vertex.obj, material: tile}\n" + kHome,
+     10, "has a vertex that is not a finite number"},
     {"home outside every room", kHead + "home: {min_m: [5, 5], max_m: [6, 6]}\n", 9, "clear floor of one room"},
 };
 

@@ -1,0 +1,18 @@
+# Broken on purpose for tests/sim and tests/cli: a table top 10 microns thick on line 16.
+name: broken
+north_deg: 90
+materials:
+  - {name: plaster, ir_albedo: 0.8, laser_reflectance: 0.7, specularity: 0.1, colour: [0.9, 0.9, 0.85], friction: 0.6}
+  - {name: wood, ir_albedo: 0.6, laser_reflectance: 0.5, specularity: 0.2, colour: [0.6, 0.4, 0.2], friction: 0.5}
+floor_material: plaster
+walls: {material: plaster}
+rooms:
+  - {name: room, min_m: [-2.5, -2.5], max_m: [2.5, 2.5]}
+furniture:
+  - name: t
+    kind: table
+    at_m: [1, 1]
+    size_m: [1, 0.6, 0.7]
+    top_thickness_m: 1.0e-5
+    material: wood
+home: {min_m: [-0.5, -2.0], max_m: [0.5, -1.5]}

@@ -1,0 +1,63 @@
+# A scenario file: what `herbert run` runs and `herbert check` checks. The full schema, also in
+# scenarios/README.md (sim/scenario_def.cpp reads it; unknown keys are errors):
+#
+#   name: smoke                     letters, digits, _ - . ; names results/<name>
+#   world: ../worlds/lab.yaml       world file, relative to this file
+#   robot: ../models/herbert.urdf   robot URDF, relative to this file
+#   start:                          where the robot's centre starts, either fixed:
+#     at_m: [x, y]
+#     heading_deg: h                  (degrees counter-clockwise from +x, -360..360)
+#                                   or drawn uniformly from the trial's "placements" stream:
+#     region: {min_m: [x, y], max_m: [x, y]}
+#     heading_deg: [lo, hi]           (either form of heading goes with either form of position)
+#   duration_s: 20                  simulated seconds before the trial times out
+#   physics: {rate_hz: 240}         optional, fixed physics step rate, 30..2000 Hz
+#   trace: {rate_hz: 20}            optional, recorder rate, at most the physics rate
+#   seed: 1                         optional, default trial seed (herbert run --seed overrides)
+#   stop_on_success: true           optional, end as soon as every success criterion holds
+#   success:                        optional, all must hold; none = success if it runs to the end
+#     - can_held: {min_lift_m: 0.05}          a can off its support, between the jaws
+#     - can_in_area: {min_m: [..], max_m: [..]}  a can upright inside; {} = the world's home area
+#     - robot_in_area: {min_m: [..], max_m: [..]}  the robot's centre inside; {} = home area
+#   failure:                        optional, any one ends the trial as a failure
+#     - can_fallen: {tilt_deg: 45}            a can tilted more than this from upright
+#   script:                         optional, timed body-interface commands, at_s non-decreasing
+#     - {at_s: 0, translate: increase, rotate: hold, arm: out, fingers: open}
+#         translate, rotate: increase | decrease | hold    (rotate increase = turn left)
+#         arm: stop | up | down | out | in | out_up | out_down | in_up | in_down
+#              | out_slightly_down | down_slightly_out
+#         fingers: open | close | hold (both wires) | none (neither wire)
+#       each step sets at least one command; the others keep their latched value.
+#
+# This one (worlds/lab.yaml: a bench 0.75 m high whose south edge is at y = 1.2, one can on it
+# at (0, 1.35)): drive 0.2 m up to the bench so the can sits at the arm's workspace centre
+# (0.737 m from the robot's axis), turn a little left and back, lift the hand over the bench
+# edge, reach out above the can, lower the open jaws round it, grasp and lift.
+name: smoke
+world: ../worlds/lab.yaml
+robot: ../models/herbert.urdf
+start:
+  at_m: [0.0, 0.4]
+  heading_deg: 90
+duration_s: 40
+physics: {rate_hz: 240}
+trace: {rate_hz: 20}
+seed: 1
+stop_on_success: true
+success:
+  - can_held: {min_lift_m: 0.03}
+failure:
+  - can_fallen: {tilt_deg: 45}
+script:
+  - {at_s: 0.0, translate: increase}
+  - {at_s: 0.8, translate: hold}
+  - {at_s: 1.0, rotate: increase}
+  - {at_s: 1.6, rotate: hold}
+  - {at_s: 2.0, rotate: decrease}
+  - {at_s: 2.6, rotate: hold}
+  - {at_s: 3.0, arm: out_up, fingers: open}
+  - {at_s: 8.0, arm: up}
+  - {at_s: 12.0, arm: out}
+  - {at_s: 20.5, arm: down}
+  - {at_s: 23.4, arm: stop, fingers: close}
+  - {at_s: 24.6, arm: up, fingers: hold}
