@@ -74,7 +74,11 @@ StartPose readStart(const yaml::Value& value) {
   const auto region = map.optional("region");
   if (at && region) region->fail("expected either at_m or region, not both");
   if (!at && !region) map.fail("expected at_m: [x, y] or region: {min_m: [x, y], max_m: [x, y]}");
-  if (at) {
+  if (at && at->isSequence() && !at->sequence().empty() && at->sequence().front().isSequence()) {
+    // A list of positions: one is drawn per trial (the swivel experiment's four offsets, 3.7).
+    for (const auto& item : at->sequence(1)) start.choices_m.push_back(item.vector<2>());
+    start.at_m = start.choices_m.front();
+  } else if (at) {
     start.at_m = at->vector<2>();
   } else {
     yaml::Map rect(*region);
@@ -119,13 +123,20 @@ std::pair<std::string, yaml::Value> readTagged(yaml::Map& map, const std::vector
 
 SuccessCriterion readSuccess(const yaml::Value& item) {
   yaml::Map map(item);
-  const auto [kind, value] = readTagged(map, {"can_held", "can_in_area", "robot_in_area"});
+  const auto [kind, value] = readTagged(map, {"can_held", "can_in_area", "robot_in_area", "can_in_grab_zone"});
   if (kind == "can_held") {
     yaml::Map m(value);
     CanHeld held;
     if (auto lift = m.optional("min_lift_m")) held.min_lift_m = lift->number(yaml::Range::positive());
     m.finish();
     return held;
+  }
+  if (kind == "can_in_grab_zone") {
+    yaml::Map m(value);
+    CanInGrabZone zone;
+    if (auto still = m.optional("still_s")) zone.still_s = still->number(yaml::Range::positive());
+    m.finish();
+    return zone;
   }
   const auto [min_m, max_m] = readArea(value);
   if (kind == "can_in_area") return CanInArea{min_m, max_m};
@@ -134,8 +145,16 @@ SuccessCriterion readSuccess(const yaml::Value& item) {
 
 FailureCriterion readFailure(const yaml::Value& item) {
   yaml::Map map(item);
-  const auto [kind, value] = readTagged(map, {"can_fallen"});
+  const auto [kind, value] = readTagged(map, {"can_fallen", "collision"});
   yaml::Map m(value);
+  if (kind == "collision") {
+    Collision collision;
+    collision.line = value.line();
+    if (auto except = m.optional("except"))
+      for (const auto& name : except->sequence(1)) collision.except.push_back(name.string());
+    m.finish();
+    return collision;
+  }
   CanFallen fallen;
   if (auto tilt = m.optional("tilt_deg")) fallen.tilt_rad = tilt->number({1e-9, 180.0}) * kRadPerDeg;
   m.finish();

@@ -15,10 +15,11 @@
 
 namespace herbert::scenario {
 
-/// The robot's start: fixed, or drawn uniformly from a rectangle and a heading interval
-/// (from the trial's "placements" stream).
+/// The robot's start: fixed, or drawn uniformly from a rectangle, or from a list of positions,
+/// and a heading interval (from the trial's "placements" stream).
 struct StartPose {
   Eigen::Vector2d at_m{0, 0};             ///< fixed position, or region min when drawn
+  std::vector<Eigen::Vector2d> choices_m; ///< non-empty = the position is one of these, drawn
   std::optional<Eigen::Vector2d> region_max_m;  ///< set = position drawn in [at_m, region_max_m]
   double heading_rad = 0.0;               ///< fixed heading, or interval low end when drawn
   std::optional<double> heading_max_rad;  ///< set = heading drawn in [heading_rad, heading_max_rad]
@@ -47,13 +48,26 @@ struct CanInArea {
 struct RobotInArea {
   std::optional<Eigen::Vector2d> min_m, max_m;
 };
+/// Once the base, having moved, has stood still for `still_s`: some can's centre lies in the
+/// arm's grab zone (4.4, figure 4-19: 3" across the arm's plane by 12" along it, centred in the
+/// workspace 20" beyond the robot's edge). Judged once, at that first rest: success or failure.
+struct CanInGrabZone {
+  double still_s = 3.0;  ///< chosen: longer than a striper sweep (1.1 s) plus a base command
+};
 /// Failure: any can tilts more than this from upright.
 struct CanFallen {
   double tilt_rad = 0.7853981633974483;  ///< 45 degrees
 };
 
-using SuccessCriterion = std::variant<CanHeld, CanInArea, RobotInArea>;
-using FailureCriterion = std::variant<CanFallen>;
+/// Failure: a robot link touches a fixed part of the world other than the floor (5.4: "no box
+/// hit", "never grazes the frame"); the parts named in `except` may be touched (the arm's bench).
+struct Collision {
+  std::vector<std::string> except;  ///< world objects ("bench_1") or parts ("bench_1/top")
+  int line = 0;                      ///< where it stands, for a name the world lacks
+};
+
+using SuccessCriterion = std::variant<CanHeld, CanInArea, RobotInArea, CanInGrabZone>;
+using FailureCriterion = std::variant<CanFallen, Collision>;
 
 /// Overrides of the sensors' nominal ranges (for the white reference sheet), m; unset = the
 /// report's figures (sensors/ir_ring.hpp, sensors/hand_sensors.hpp).

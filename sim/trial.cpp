@@ -3,6 +3,7 @@
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <xxhash.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -11,6 +12,7 @@
 
 #include "sensors/sensor_set.hpp"
 #include "sim/colony_brain.hpp"
+#include "sim/trial_judge.hpp"
 #include "sim/trial_loop.hpp"
 #include "sim/robot_description.hpp"
 #include "sim/scheduler.hpp"
@@ -35,83 +37,6 @@ using namespace scenario;
 
 /// How often the end conditions are judged: often enough to stop promptly, cheap enough to ignore.
 constexpr double kJudgePeriod_s = 0.1;
-/// A can counts as standing while its tilt stays below this.
-constexpr double kUprightTilt_rad = 10.0 * M_PI / 180.0;
-
-bool inside(const Eigen::Vector2d& p, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
-  return p.x() >= lo.x() && p.y() >= lo.y() && p.x() <= hi.x() && p.y() <= hi.y();
-}
-
-/// The scenario's end conditions, judged against the simulation.
-class Judge {
- public:
-  Judge(const ScenarioDef& scenario, const Simulation& sim) : scenario_(scenario), sim_(sim) {
-    for (const auto& can : sim.world().cans()) start_z_.push_back(can.body->getWorldTransform().getOrigin().z());
-  }
-
-  std::optional<std::string> failure() const {
-    for (const auto& f : scenario_.failure) {
-      const auto& fallen = std::get<CanFallen>(f);
-      for (const auto& can : sim_.world().cans())
-        if (const double t = Simulation::tilt(can); t > fallen.tilt_rad)
-          return "can '" + can.name + "' fell over (tilt " + std::to_string(t * 180 / M_PI) + " deg)";
-    }
-    return std::nullopt;
-  }
-
-  /// Empty when every criterion holds; otherwise the first that does not.
-  std::optional<std::string> unmet() const {
-    for (const auto& c : scenario_.success) {
-      if (const auto* held = std::get_if<CanHeld>(&c)) {
-        if (!canHeld(*held)) return "no can held " + std::to_string(held->min_lift_m) + " m up";
-      } else if (const auto* area = std::get_if<CanInArea>(&c)) {
-        if (!canInArea(*area)) return "no can standing in the area";
-      } else if (const auto* robot = std::get_if<RobotInArea>(&c)) {
-        const auto pose = sim_.body().basePose();
-        const auto [lo, hi] = bounds(robot->min_m, robot->max_m);
-        if (!inside({pose.x_m, pose.y_m}, lo, hi)) return "the robot is not in the area";
-      }
-    }
-    return std::nullopt;
-  }
-
- private:
-  std::pair<Eigen::Vector2d, Eigen::Vector2d> bounds(const std::optional<Eigen::Vector2d>& lo,
-                                                     const std::optional<Eigen::Vector2d>& hi) const {
-    const auto& w = sim_.world().def();
-    return {lo.value_or(w.home_min_m), hi.value_or(w.home_max_m)};
-  }
-
-  bool canHeld(const CanHeld& c) const {
-    const Eigen::Vector3d tips = sim_.fingertipCentre();
-    const double beam_z = sim_.body().linkFrame("finger_beam").translation().z();
-    const auto& cans = sim_.world().cans();
-    for (std::size_t i = 0; i < cans.size(); ++i) {
-      const btVector3 p = cans[i].body->getWorldTransform().getOrigin();
-      const double lateral = std::hypot(p.x() - tips.x(), p.y() - tips.y());
-      const double half_height = cans[i].height_m / 2;
-      // Between the jaws: its axis near the fingertip centre, and its side across the finger
-      // beam's height (the beam, 1" up from the tips, would see it: 3.2).
-      if (p.z() - start_z_[i] >= c.min_lift_m && lateral < cans[i].radius_m && p.z() - half_height < beam_z &&
-          p.z() + half_height > tips.z())
-        return true;
-    }
-    return false;
-  }
-
-  bool canInArea(const CanInArea& c) const {
-    const auto [lo, hi] = bounds(c.min_m, c.max_m);
-    for (const auto& can : sim_.world().cans()) {
-      const btVector3 p = can.body->getWorldTransform().getOrigin();
-      if (inside({p.x(), p.y()}, lo, hi) && Simulation::tilt(can) < kUprightTilt_rad) return true;
-    }
-    return false;
-  }
-
-  const ScenarioDef& scenario_;
-  const Simulation& sim_;
-  std::vector<double> start_z_;
-};
 
 /// Streams every recorded number, bit for bit, into an XXH3-64 digest.
 class Digest {
@@ -170,6 +95,12 @@ std::string at(double t_s) {
 
 robot::PlanarPose drawStart(const scenario::StartPose& s, Rng& placements) {
   robot::PlanarPose p{s.at_m.x(), s.at_m.y(), s.heading_rad};
+  if (!s.choices_m.empty()) {
+    const auto n = static_cast<double>(s.choices_m.size());
+    const auto pick = std::min(s.choices_m.size() - 1, static_cast<std::size_t>(uniform(placements, 0.0, n)));
+    p.x_m = s.choices_m[pick].x();
+    p.y_m = s.choices_m[pick].y();
+  }
   if (s.region_max_m) {
     p.x_m = uniform(placements, s.at_m.x(), s.region_max_m->x());
     p.y_m = uniform(placements, s.at_m.y(), s.region_max_m->y());
@@ -217,6 +148,7 @@ TrialResult runTrial(const ScenarioDef& scenario, std::uint64_t seed, const Tria
     result.sim_time_s = sim.time_s();
     result.steps = sim.steps();
     result.trace_digest = trace_digest.hex();
+    result.measures = judging.measures();
     return result;
   };
 
@@ -237,6 +169,7 @@ TrialResult runTrial(const ScenarioDef& scenario, std::uint64_t seed, const Tria
                    : finish(Outcome::Timeout, "the duration ran out: " + *unmet + at(sim.time_s()));
     }
     if (auto bad = loop.step()) return finish(Outcome::PhysicsError, *bad + at(sim.time_s()));
+    judging.afterStep();
     const auto& brain = loop.brain();
     if (brain && brain->changed() && hooks.control)
       hooks.control->row({sim.time_s(), brain->inCharge(), brain->active()});

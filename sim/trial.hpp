@@ -93,6 +93,13 @@ struct TrialHooks {
   TrialObserver* observer = nullptr;
 };
 
+/// One number a scenario measures about a trial (a path spread, a grasp's lift), named with
+/// its unit ("lift_m"); `herbert batch` stores them beside the outcome.
+struct Measure {
+  std::string name;
+  double value = 0.0;
+};
+
 struct TrialResult {
   std::string scenario;       ///< the scenario's name
   std::uint64_t seed = 0;
@@ -101,6 +108,7 @@ struct TrialResult {
   double sim_time_s = 0.0;
   std::int64_t steps = 0;
   std::string trace_digest;   ///< 16 hex digits: XXH3-64 of every recorded frame, bit for bit
+  std::vector<Measure> measures;  ///< the scenario's measures, in the order it gives them
 };
 
 /// The scenario's start pose: fixed, or drawn from its region with the trial's "placements" stream.

@@ -48,9 +48,11 @@ struct BuiltWorld::Impl {
     return shapes.back().get();
   }
 
-  btRigidBody* add(btRigidBody::btRigidBodyConstructionInfo info, int material, int group, int mask) {
+  btRigidBody* add(btRigidBody::btRigidBodyConstructionInfo info, const std::string& name, int material, int group,
+                   int mask) {
     bodies.push_back(std::make_unique<btRigidBody>(info));
     btRigidBody* body = bodies.back().get();
+    names.emplace(body, name);
     body->setUserIndex(material);
     body->setUserIndex2(kWorldObjectTag);
     dynamics.addRigidBody(body, group, mask);
@@ -93,7 +95,7 @@ struct BuiltWorld::Impl {
     info.m_startWorldTransform = bt(part.pose);
     info.m_friction = materials[part.material].friction;
     info.m_rollingFriction = 0.0;
-    add(info, part.material, kGroupStatic, kMaskStatic);
+    add(info, part.name, part.material, kGroupStatic, kMaskStatic);
   }
 
   btDynamicsWorld& dynamics;
@@ -101,6 +103,7 @@ struct BuiltWorld::Impl {
   std::vector<std::unique_ptr<btTriangleMesh>> meshes;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
+  std::map<const btCollisionObject*, std::string> names;
 };
 
 BuiltWorld::BuiltWorld(const WorldDef& def, btDynamicsWorld& dynamics, Rng& placements) : def_(def) {
@@ -110,7 +113,7 @@ BuiltWorld::BuiltWorld(const WorldDef& def, btDynamicsWorld& dynamics, Rng& plac
   btCollisionShape* floor = impl_->keep(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0));
   btRigidBody::btRigidBodyConstructionInfo floor_info(0.0, nullptr, floor);
   floor_info.m_friction = def_.materials[def_.floor_material].friction;
-  impl_->add(floor_info, def_.floor_material, kGroupStatic, kMaskStatic);
+  impl_->add(floor_info, "floor", def_.floor_material, kGroupStatic, kMaskStatic);
 
   for (const StaticPart& part : def_.parts) impl_->addStatic(part, def_.materials);
 
@@ -133,13 +136,18 @@ BuiltWorld::BuiltWorld(const WorldDef& def, btDynamicsWorld& dynamics, Rng& plac
     info.m_friction = def_.materials[can.material].friction;
     info.m_rollingFriction = 0.0;
     info.m_spinningFriction = kCanSpinningFriction;
-    btRigidBody* body = impl_->add(info, can.material, kGroupCan, kMaskCan);
+    btRigidBody* body = impl_->add(info, can.name, can.material, kGroupCan, kMaskCan);
     body->setActivationState(DISABLE_DEACTIVATION);
     cans_.push_back({can.name, body, can.radius_m, can.height_m});
   }
 }
 
 BuiltWorld::~BuiltWorld() = default;
+
+const std::string* BuiltWorld::nameOf(const btCollisionObject& object) const {
+  const auto found = impl_->names.find(&object);
+  return found == impl_->names.end() ? nullptr : &found->second;
+}
 
 int BuiltWorld::materialOf(const btCollisionObject& object) {
   return object.getUserIndex2() == kWorldObjectTag ? object.getUserIndex() : -1;

@@ -46,6 +46,8 @@ class BuiltWorld {
   const WorldDef& def() const { return def_; }
   const std::vector<BuiltCan>& cans() const { return cans_; }
 
+  /// The part ("bench_1/leg_2"), can or "floor" a collision object of this world is; null otherwise.
+  const std::string* nameOf(const btCollisionObject& object) const;
   /// Material index of a collision object of this world, -1 for anything else (robot links).
   static int materialOf(const btCollisionObject& object);
 

@@ -46,10 +46,16 @@ JAW_THICKNESS = 0.012
 JAW_TRAVEL = 4.25 * INCH / 2               # each jaw; separation 0 to 108 mm
 FINGER_BEAM_HEIGHT = 1 * INCH              # 3.2: "roughly 1 inch up from the tips"
 # Crossed IRs (3.2): at the hand's leading edge, one at each side (left here, right mirrors).
-# The height is chosen, with the heads on top of the hand plate at its front corners, so that
-# their side fields cross over the centreline with the fingertips about 1" above a table
-# (figure 3-5; tests/sensors/hand_sensors_test.cpp): 134 mm above the fingertips.
-HAND_IR_POS = (0.05, 0.06, -0.0025)
+# The height is chosen, with the heads at the hand plate's front corners, 119 mm above the
+# fingertips. Both sensors see a can ahead (OVER's pattern) until the hand is high enough to
+# move in over it (3.4: "OVER first raises the hand until the IR signal disappears, then
+# EXTEND ... bring[s] the sensed object between the robot's fingers"), and that height is the
+# side fields' crossover of figure 3-5. The report puts it at "about 1 inch"; this hand needs
+# more, because a can enters between its 3" jaws only with their tips 44 mm over the table
+# (the crossbar is 78.5 mm above them, a can 122 mm tall). On the arm-table experiment, heads
+# 134 mm up (crossover 25 mm) grasped 2 cans of 6 and knocked 4 over; 119 mm (crossover 40 mm)
+# grasped 10 of 14 and knocked 2 over.
+HAND_IR_POS = (0.05, 0.06, -0.0175)
 HAND_IR_INWARD = math.radians(45)          # 3.2
 HAND_IR_DOWN = math.radians(30)            # 3.2
 

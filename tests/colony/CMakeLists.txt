@@ -2,6 +2,7 @@
 # the closed loops of issue 5 (label controller, as the issue names them).
 herbert_test(colony_tests controller
   closed_loop_test.cpp
+  trial_judge_test.cpp
   sensor_adapter_test.cpp
   workspace_calibration_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/striper/striper_rig.cpp

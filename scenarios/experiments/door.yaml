@@ -1,0 +1,19 @@
+# The door experiment (report 5.4, figure 5-16) on worlds/experiments/door.yaml: Herbert follows
+# the south room's east wall north and must pass through the 26" doorway (4" of clearance) into
+# the north room without grazing its frame. Stall, Avoid and Thigmo drive the base; the arm stays
+# parked. The report: through on 4 of 5 runs, never grazing the frame.
+name: door
+world: ../../worlds/experiments/door.yaml
+robot: ../../models/herbert.urdf
+start:
+  region: {min_m: [3.1, 1.0], max_m: [3.3, 1.4]}
+  heading_deg: [85, 95]
+duration_s: 120
+seed: 5000
+success:
+  - robot_in_area: {min_m: [0.1, 4.5], max_m: [3.9, 7.9]}
+failure:
+  - collision: {}
+controller:
+  kind: colony
+  levels_off: [Local, Skim, Park, Path, Swivel, Seek, Lock, Strategic]

@@ -1,0 +1,21 @@
+# The wall-following experiment (report 5.4, figure 5-15) on worlds/experiments/wall-course.yaml:
+# Herbert starts in the hall's south-west corner region facing east and must go round the line
+# of boxes (a U-turn), through the concave north-east corner and along the narrowing corridor to
+# its west end, touching nothing. Only the navigation levels below Strategic (Stall, Avoid,
+# Thigmo) drive the base; the arm stays parked. The report: 5 runs, near-identical paths, no box
+# hit, no backing up.
+name: wall-following
+world: ../../worlds/experiments/wall-course.yaml
+robot: ../../models/herbert.urdf
+start:
+  region: {min_m: [0.9, 0.9], max_m: [1.1, 1.1]}
+  heading_deg: [-5, 5]
+duration_s: 300
+seed: 4000
+success:
+  - robot_in_area: {min_m: [0.1, 4.1], max_m: [1.5, 4.9]}
+failure:
+  - collision: {}
+controller:
+  kind: colony
+  levels_off: [Local, Skim, Park, Path, Swivel, Seek, Lock, Strategic]

@@ -1,0 +1,87 @@
+// The experiments' end conditions (sim/trial_judge.*): the grab zone at the base's first rest
+// (report 4.4), touching the world (5.4), and a start drawn from a list of positions (3.7).
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "sim/input_error.hpp"
+#include "sim/trial.hpp"
+#include "sim_fixtures.hpp"
+
+namespace herbert {
+namespace {
+
+TrialResult run(const std::string& file) {
+  return runTrial(scenario::loadScenario(test::sourcePath("tests/data/judge/" + file)), 1);
+}
+
+double measure(const TrialResult& result, const std::string& name) {
+  for (const auto& m : result.measures)
+    if (m.name == name) return m.value;
+  ADD_FAILURE() << "no measure " << name;
+  return NAN;
+}
+
+// smoke.yaml's opening moves leave the lab's can at the workspace centre: at the rest (2.6 s of
+// moves, then still_s = 2) it lies in the zone, within an inch of the centre both ways.
+TEST(TrialJudge, TheCanInTheGrabZoneWhenTheBaseRestsIsASuccess) {
+  const TrialResult r = run("grab-zone.yaml");
+  EXPECT_EQ(r.outcome, Outcome::Success) << r.reason;
+  EXPECT_NEAR(r.sim_time_s, 4.7, 0.3);  // the last move ends near 2.7 s, then 2 s still
+  EXPECT_NEAR(measure(r, "can_across_m"), 0.0, 0.0254);
+  EXPECT_NEAR(measure(r, "can_along_m"), 0.0, 0.0254);
+}
+
+// Started 0.1 m east, the base rests with the can 0.1 m left of the arm's plane: outside the
+// zone's 1.5" (0.038 m) half-width, a failure at the rest, not a timeout.
+TEST(TrialJudge, TheCanOutsideTheGrabZoneWhenTheBaseRestsIsAFailure) {
+  const TrialResult r = run("grab-zone-off.yaml");
+  EXPECT_EQ(r.outcome, Outcome::Failure) << r.reason;
+  EXPECT_NE(r.reason.find("grab zone"), std::string::npos) << r.reason;
+  EXPECT_NEAR(measure(r, "can_across_m"), 0.1, 0.01);
+}
+
+// Driving into the bench: the parked hand, 0.13 m beyond the base's edge and below the bench
+// top, meets the top's edge first, 2.3 s in (0.97 - 0.13 - 0.3 = 0.54 m at 0.25 m/s after the
+// base's acceleration); the reason names the robot's link and the world's part.
+TEST(TrialJudge, TouchingTheWorldFailsNamingLinkAndPart) {
+  const TrialResult r = run("bump.yaml");
+  EXPECT_EQ(r.outcome, Outcome::Failure) << r.reason;
+  EXPECT_NE(r.reason.find("touched bench_1/"), std::string::npos) << r.reason;
+  EXPECT_LT(r.sim_time_s, 4.0);
+}
+
+TEST(TrialJudge, AnExceptedObjectMayBeTouched) {
+  const TrialResult r = run("bump-allowed.yaml");
+  EXPECT_EQ(r.outcome, Outcome::Success) << r.reason;
+  EXPECT_DOUBLE_EQ(r.sim_time_s, 8.0);
+}
+
+TEST(TrialJudge, AnExceptedNameTheWorldLacksIsAnInputErrorWithItsLine) {
+  try {
+    run("bump-unknown.yaml");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 8);
+    EXPECT_NE(std::string(e.what()).find("no_such_bench"), std::string::npos) << e.what();
+  }
+}
+
+// A start listing four positions draws each of them: over 200 seeds the chance that one of the
+// four never comes up is 4 * 0.75^200, about 1e-25.
+TEST(TrialJudge, AStartListDrawsEveryPosition) {
+  scenario::StartPose start;
+  start.choices_m = {{-0.0381, 0.7}, {-0.0127, 0.7}, {0.0127, 0.7}, {0.0381, 0.7}};
+  std::set<double> seen;
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    Rng placements = stream(seed, "placements");
+    const auto pose = drawStart(start, placements);
+    seen.insert(pose.x_m);
+    EXPECT_DOUBLE_EQ(pose.y_m, 0.7);
+  }
+  EXPECT_EQ(seen, (std::set<double>{-0.0381, -0.0127, 0.0127, 0.0381}));
+}
+
+}  // namespace
+}  // namespace herbert
