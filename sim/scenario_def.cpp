@@ -77,7 +77,11 @@ StartPose readStart(const yaml::Value& value) {
   const auto region = map.optional("region");
   if (at && region) region->fail("expected either at_m or region, not both");
   if (!at && !region) map.fail("expected at_m: [x, y] or region: {min_m: [x, y], max_m: [x, y]}");
-  if (at) {
+  if (at && at->isSequence() && !at->sequence().empty() && at->sequence().front().isSequence()) {
+    // A list of positions: one is drawn per trial (the swivel experiment's four offsets, 3.7).
+    for (const auto& item : at->sequence(1)) start.choices_m.push_back(item.vector<2>(kPosition));
+    start.at_m = start.choices_m.front();
+  } else if (at) {
     start.at_m = at->vector<2>(kPosition);
   } else {
     yaml::Map rect(*region);

@@ -15,10 +15,11 @@
 
 namespace herbert::scenario {
 
-/// The robot's start: fixed, or drawn uniformly from a rectangle and a heading interval
-/// (from the trial's "placements" stream).
+/// The robot's start: fixed, or drawn uniformly from a rectangle, or from a list of positions,
+/// and a heading interval (from the trial's "placements" stream).
 struct StartPose {
   Eigen::Vector2d at_m{0, 0};             ///< fixed position, or region min when drawn
+  std::vector<Eigen::Vector2d> choices_m; ///< non-empty = the position is one of these, drawn
   std::optional<Eigen::Vector2d> region_max_m;  ///< set = position drawn in [at_m, region_max_m]
   double heading_rad = 0.0;               ///< fixed heading, or interval low end when drawn
   std::optional<double> heading_max_rad;  ///< set = heading drawn in [heading_rad, heading_max_rad]
