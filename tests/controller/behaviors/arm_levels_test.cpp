@@ -73,7 +73,7 @@ TEST_F(Behaviors, OverRaisesTheHandWhileBothIrsSeeSomething) {
   EXPECT_EQ(winner(Resource::Arm), "OVER");  // over EXTEND, which has the same trigger
   // No monostable: it lets go within a board period of the IRs clearing, and EXTEND takes over.
   const Window after = hold(exploring(), 1 * s);
-  EXPECT_LE(*last("OVER.arm", after) - after.from, kAnswer_ns);
+  EXPECT_LE(sentFor("OVER.arm", after), kAnswer_ns);
   EXPECT_EQ(winner(Resource::Arm), "EXTEND");
   Senses one = exploring();
   one.ir_left = true;
@@ -180,7 +180,7 @@ TEST_F(Behaviors, EngardeDeploysUpThenOutAfterBeingParkedAwhileWithARefractoryPe
   EXPECT_EQ(said("ENGARDE.arm", hold({.hand = {.x_m = 0.25, .z_m = 0.96}}, 1 * s)), "out");
   // At the farther inner boundary (IN-SPACE) it shuts down...
   const Window arrived = hold({.hand = kInSpaceHigh}, 1 * s);
-  EXPECT_LE(*last("ENGARDE.arm", arrived) - arrived.from, kAnswer_ns);
+  EXPECT_LE(sentFor("ENGARDE.arm", arrived), kAnswer_ns);
   // ... and if the hand drifts back over the boundary the refractory period (10 s) keeps it off.
   const Window drift = hold({.hand = {.x_m = 0.38, .z_m = 0.96}}, kEngardeRefractory_ns - 2 * s);
   EXPECT_EQ(said("ENGARDE.arm", drift), "");
@@ -233,7 +233,7 @@ TEST_F(Behaviors, HoistLiftsNearTheTopThenComesStraightInAndIsSilentOutsideTheWo
   // Behind the inner edge it leaves the rest to HOME.
   high.hand = {.x_m = 0.30, .z_m = 0.96};
   const Window behind = hold(high, 1 * s);
-  EXPECT_LE(*last("HOIST.arm", behind) - behind.from, kAnswer_ns);
+  EXPECT_LE(sentFor("HOIST.arm", behind), kAnswer_ns);
   EXPECT_EQ(winner(Resource::Arm), "HOME");
   EXPECT_EQ(said("HOME.arm", behind), "in-down");
 }

@@ -82,6 +82,8 @@ class Behaviors : public ::testing::Test {
   /// The first and last times `port` sent in `w`.
   std::optional<TimeNs> first(std::string_view port, Window w) const;
   std::optional<TimeNs> last(std::string_view port, Window w) const;
+  /// How long into `w` `port` still sent: 0 if it sent nothing in `w` (it had let go already).
+  TimeNs sentFor(std::string_view port, Window w) const { return last(port, w).value_or(w.from) - w.from; }
   /// The number of packets `port` sent in `w`.
   int count(std::string_view port, Window w) const;
 
