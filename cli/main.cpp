@@ -5,6 +5,7 @@
 //   herbert sense SCENARIO [--seed N] [--at T]
 //   herbert sensor-pictures [--out DIR] [--unit-seed N]
 //   herbert plot SCENARIO RUN_DIR [--out DIR]
+//   herbert bench [SCENARIO] [--seconds S] [--seed N] [--json FILE]
 // Exit status (exit_status.hpp): 0 ran, 2 bad input or usage, 1 internal error. No exception
 // leaves main.
 
@@ -12,6 +13,7 @@
 #include <exception>
 #include <iostream>
 
+#include "cli/bench_command.hpp"
 #include "cli/check_command.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/plot_command.hpp"
@@ -43,6 +45,8 @@ int dispatch(int argc, char** argv) {
   addStriperImageCommand(app, striper_options)->final_callback([&] { status = striperImage(striper_options); });
   PlotOptions plot_options;
   addPlotCommand(app, plot_options)->final_callback([&] { status = plotRun(plot_options); });
+  BenchOptions bench_options;
+  addBenchCommand(app, bench_options)->final_callback([&] { status = benchScenario(bench_options); });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

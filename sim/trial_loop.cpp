@@ -9,14 +9,15 @@
 
 namespace herbert {
 
-TrialLoop::TrialLoop(const scenario::ScenarioDef& scenario, std::uint64_t seed, Striper striper)
+TrialLoop::TrialLoop(const scenario::ScenarioDef& scenario, std::uint64_t seed, Striper striper, Stages stages)
     : scenario_(scenario),
       world_(world::loadWorld(scenario.world_file)),
       robot_(robot::loadRobot(scenario.robot_file)),
       placements_(stream(seed, "placements")),
       sim_(world_, robot_, drawStart(scenario.start, placements_), scenario.physics_rate_hz, placements_),
       clock_(sim_.step_s()),
-      sensors_(sensors::sensorSetFor(scenario), sim_, scenario.unit_seed, stream(seed, "sensor_noise")) {
+      sensors_(sensors::sensorSetFor(scenario), sim_, scenario.unit_seed, stream(seed, "sensor_noise")),
+      stages_(stages) {
   sensors_.schedule(clock_);
   const bool colony = scenario.controller.kind == scenario::ControllerKind::Colony;
   if (colony || striper == Striper::Always) striper_ = std::make_unique<sensors::LightStriper>(sim_, robot_);
@@ -25,11 +26,13 @@ TrialLoop::TrialLoop(const scenario::ScenarioDef& scenario, std::uint64_t seed, 
 }
 
 std::optional<std::string> TrialLoop::step() {
-  if (!brain_) playScript(scenario_.script, next_script_step_, sim_, commands_);
+  const bool controller = stages_ >= Stages::Controller;
+  if (controller && !brain_) playScript(scenario_.script, next_script_step_, sim_, commands_);
   sim_.step(commands_);
   if (auto bad = sim_.health()) return bad;
-  sensors_.update(clock_, ++steps_, sim_);  // the world as the step left it
-  if (striper_) {
+  ++steps_;
+  if (stages_ >= Stages::Sensors) sensors_.update(clock_, steps_, sim_);  // the world as the step left it
+  if (striper_ && stages_ == Stages::Everything) {
     while (striper_->nextDeflectionTime() <= sim_.time_s() + 0.5 * sim_.step_s()) {
       const vision::DisparityLine line = striper_->deflect(sim_);
       if (brain_) {
@@ -39,7 +42,7 @@ std::optional<std::string> TrialLoop::step() {
       }
     }
   }
-  if (brain_) commands_ = brain_->tick(sim_.time_s(), sensors_.readings());
+  if (controller && brain_) commands_ = brain_->tick(sim_.time_s(), sensors_.readings());
   return std::nullopt;
 }
 

@@ -29,8 +29,20 @@ class TrialLoop {
   /// always (pictures and `herbert sense`: a scripted robot's striper sees without acting).
   enum class Striper { ForTheColony, Always };
 
-  /// Loads the world and robot (throws InputError) and builds the trial as runTrial does.
-  TrialLoop(const scenario::ScenarioDef& scenario, std::uint64_t seed, Striper striper = Striper::ForTheColony);
+  /// How much of the tick step() runs, each stage adding to the one before (`herbert bench`
+  /// times them apart; every trial runs Everything). Below Controller the commands stay at their
+  /// defaults (the base held, the arm stopped) and a script is not played.
+  enum class Stages {
+    Physics,     ///< only the physics step
+    Sensors,     ///< and the sensors that are due (not the striper)
+    Controller,  ///< and the colony's tick or the script (no striper lines)
+    Everything,  ///< and the striper's deflections that are due: the whole tick
+  };
+
+  /// Loads the world and robot (throws InputError) and builds the trial as runTrial does, whatever
+  /// the stages (they choose only what step() runs).
+  TrialLoop(const scenario::ScenarioDef& scenario, std::uint64_t seed, Striper striper = Striper::ForTheColony,
+            Stages stages = Stages::Everything);
 
   /// One tick; the health message if the physics went bad.
   std::optional<std::string> step();
@@ -57,6 +69,7 @@ class TrialLoop {
   sensors::SensorSet sensors_;
   std::unique_ptr<sensors::LightStriper> striper_;
   std::optional<ColonyBrain> brain_;
+  Stages stages_;
   vision::LovpChain lovp_;  ///< the scripted robot's; the colony's own is in its sensor adapter
   std::optional<vision::CanReport> last_can_;
   body::ActuatorCommands commands_;

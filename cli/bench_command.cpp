@@ -1,0 +1,164 @@
+#include "cli/bench_command.hpp"
+
+#include <array>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "cli/bench_stages.hpp"
+#include "cli/exit_status.hpp"
+#include "cli/seed_option.hpp"
+#include "sim/atomic_file.hpp"
+#include "sim/input_error.hpp"
+#include "sim/robot_description.hpp"
+#include "sim/scenario_def.hpp"
+#include "sim/world_def.hpp"
+
+namespace herbert::cli {
+namespace {
+
+using nlohmann::ordered_json;
+using Stages = TrialLoop::Stages;
+
+constexpr std::array kStages = {Stages::Physics, Stages::Sensors, Stages::Controller, Stages::Everything};
+/// What each stage adds to the one before it.
+constexpr std::array<const char*, 4> kAdds = {"", "sensors", "controller", "striper"};
+
+struct Bench {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  double rate_hz = 0.0;
+  double seconds = 0.0;
+  int cpu = -1;
+  double startup_s = 0.0;
+  std::array<StageRun, 4> stages;
+  double peak_memory_mib = 0.0;
+
+  double fullToPhysics() const {
+    const double physics = stages[0].realTimeFactor();
+    return physics > 0.0 ? stages[3].realTimeFactor() / physics : 0.0;
+  }
+};
+
+ordered_json toJson(const Bench& b) {
+  ordered_json stages = ordered_json::object();
+  for (const StageRun& s : b.stages)
+    stages[std::string(stageName(s.stages))] = {
+        {"simulated_s", s.simulated_s},
+        {"steps", s.steps},
+        {"wall_s", s.wall_s},
+        {"cpu_s", s.cpu_s},
+        {"real_time_factor", s.realTimeFactor()},
+        {"wall_ms_per_simulated_s", s.msPerSimulatedSecond()},
+        {"build_s", s.build_s},
+        {"base_moved_m", s.base_moved_m},
+    };
+  ordered_json increments = ordered_json::object();
+  for (std::size_t i = 1; i < b.stages.size(); ++i)
+    increments[kAdds[i]] = b.stages[i].msPerSimulatedSecond() - b.stages[i - 1].msPerSimulatedSecond();
+  return {
+      {"scenario", b.scenario},
+      {"seed", b.seed},
+      {"physics_rate_hz", b.rate_hz},
+      {"seconds", b.seconds},
+      {"cpu", b.cpu},
+      {"stages", stages},
+      {"increments_wall_ms_per_simulated_s", increments},
+      {"full_to_physics_ratio", b.fullToPhysics()},
+      {"startup_s", b.startup_s},
+      {"peak_memory_mib", b.peak_memory_mib},
+  };
+}
+
+std::string table(const Bench& b) {
+  static constexpr std::array<const char*, 4> kLabels = {"physics alone", "+ sensors (no striper)", "+ controller",
+                                                         "+ striper (full loop)"};
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(3) << b.scenario << " seed " << b.seed << ", " << b.seconds
+      << " simulated s per stage at " << std::setprecision(0) << b.rate_hz << " Hz, on "
+      << (b.cpu >= 0 ? "CPU " + std::to_string(b.cpu) : std::string("an unpinned CPU")) << '\n';
+  out << std::left << std::setw(24) << "stage" << std::right << std::setw(10) << "sim s" << std::setw(10) << "wall s"
+      << std::setw(12) << "real time" << std::setw(14) << "ms/sim s" << std::setw(14) << "+ ms/sim s" << '\n';
+  for (std::size_t i = 0; i < b.stages.size(); ++i) {
+    const StageRun& s = b.stages[i];
+    out << std::left << std::setw(24) << kLabels[i] << std::right << std::setprecision(3) << std::setw(10)
+        << s.simulated_s << std::setw(10) << s.wall_s << std::setprecision(1) << std::setw(11) << s.realTimeFactor()
+        << 'x' << std::setw(14) << s.msPerSimulatedSecond();
+    if (i > 0) out << std::setw(14) << std::showpos << s.msPerSimulatedSecond() - b.stages[i - 1].msPerSimulatedSecond()
+                   << std::noshowpos;
+    out << '\n';
+  }
+  out << std::setprecision(2) << "full loop / physics alone: " << b.fullToPhysics() << '\n'
+      << std::setprecision(1) << "trial start-up: " << 1e3 * b.startup_s << " ms; peak memory: " << b.peak_memory_mib
+      << " MiB\n";
+  return out.str();
+}
+
+}  // namespace
+
+CLI::App* addBenchCommand(CLI::App& app, BenchOptions& options) {
+  CLI::App* bench = app.add_subcommand(
+      "bench", "Measure a trial's real-time factor stage by stage on one core, its start-up time and peak memory");
+  bench->add_option("SCENARIO", options.scenario_file, "Scenario file (default scenarios/office.yaml)");
+  bench->add_option("--seconds", options.seconds, "Simulated seconds each stage runs (default 20)")
+      ->check(CLI::PositiveNumber);
+  addSeedOption(*bench, options.seed);
+  bench->add_option("--json", options.json_file, "Also write the numbers as JSON to FILE ('-': stdout, the table to stderr)");
+  bench->footer(
+      "Four fresh trials of the same scenario and seed, each stepped for the simulated seconds asked: physics alone "
+      "(commands held at their defaults), + every sensor but the striper, + the controller, + the striper (what "
+      "`herbert run` does). Start-up is the time to build one trial (world, robot, striper GL context, colony). "
+      "The process is pinned to one CPU. Exit status: 0 measured, 2 bad input or usage, 1 internal error.");
+  return bench;
+}
+
+int benchScenario(const BenchOptions& options) {
+  scenario::ScenarioDef def;
+  std::unique_ptr<AtomicFile> json_file;
+  try {
+    def = scenario::loadScenario(options.scenario_file);
+    world::loadWorld(def.world_file);
+    robot::loadRobot(def.robot_file);
+  } catch (const InputError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  }
+  // Opened first, so a path that cannot be written is reported before minutes of measuring.
+  if (!options.json_file.empty() && options.json_file != "-") {
+    try {
+      json_file = std::make_unique<AtomicFile>(options.json_file);
+    } catch (const std::runtime_error& e) {
+      std::cerr << options.json_file << ": cannot be written: " << e.what() << '\n';
+      return kExitBadInput;
+    }
+  }
+
+  Bench bench;
+  bench.scenario = def.name;
+  bench.seed = options.seed.value_or(def.seed);
+  bench.rate_hz = def.physics_rate_hz;
+  bench.seconds = options.seconds;
+  bench.cpu = pinToOneCpu();  // before the first GL context starts its threads
+  try {
+    bench.startup_s = timeStartUp(def, bench.seed);
+    for (std::size_t i = 0; i < kStages.size(); ++i) bench.stages[i] = runStage(def, bench.seed, kStages[i], options.seconds);
+  } catch (const InputError& e) {  // input only the trial itself could find wrong (a mesh, say)
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  }
+  bench.peak_memory_mib = peakMemoryMiB();
+
+  const std::string json = toJson(bench).dump(2);
+  (options.json_file == "-" ? std::cerr : std::cout) << table(bench);
+  if (options.json_file == "-") std::cout << json << '\n';
+  if (json_file) {
+    json_file->stream() << json << '\n';
+    json_file->commit();
+  }
+  return kExitRan;
+}
+
+}  // namespace herbert::cli

@@ -1,0 +1,27 @@
+#pragma once
+// `herbert bench [SCENARIO] [--seconds S] [--seed N] [--json FILE]`: the real-time factor of one
+// scenario's trial loop, stage by stage (physics alone, + sensors, + controller, + striper), on
+// one core, with its start-up time and peak memory (issue 8, part 1). A benchmark, not a test:
+// its numbers are the machine's, and nothing checks them.
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace herbert::cli {
+
+struct BenchOptions {
+  std::string scenario_file = "scenarios/office.yaml";
+  double seconds = 20.0;              ///< simulated seconds each stage runs
+  std::optional<std::uint64_t> seed;  ///< unset = the scenario's own seed
+  std::string json_file;              ///< empty = no JSON; "-" = JSON on stdout (the table on stderr)
+};
+
+/// Adds the `bench` subcommand to `app`, filling `options` when it parses.
+CLI::App* addBenchCommand(CLI::App& app, BenchOptions& options);
+
+/// Measures and reports; returns the exit status.
+int benchScenario(const BenchOptions& options);
+
+}  // namespace herbert::cli

@@ -1,0 +1,88 @@
+// `herbert bench`: what it reports and how it refuses bad input. Never how fast anything is
+// (design.md: speed is measured, not asserted).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/run_herbert.hpp"
+#include "tests/cli/scratch_dir.hpp"
+
+namespace herbert {
+namespace {
+
+namespace fs = std::filesystem;
+using test_support::runHerbert;
+using test_support::ScratchDir;
+
+constexpr const char* kGrip = "tests/data/colony/grip.yaml";
+
+TEST(Bench, ReportsEveryStageAsJson) {
+  const auto run = runHerbert({"bench", kGrip, "--seconds", "0.5", "--json", "-"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);  // stdout holds only the JSON; the table is on stderr
+  EXPECT_NE(run.err.find("full loop / physics alone"), std::string::npos) << run.err;
+  EXPECT_EQ(json["scenario"], "colony-grip");
+  const double step_s = 1.0 / json["physics_rate_hz"].get<double>();
+  const auto& stages = json["stages"];
+  ASSERT_EQ(stages.size(), 4u) << stages;
+  for (const char* name : {"physics", "sensors", "controller", "full"}) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(stages.contains(name)) << stages;
+    const auto& s = stages[name];
+    EXPECT_GT(s["real_time_factor"].get<double>(), 0.0);
+    EXPECT_GT(s["wall_ms_per_simulated_s"].get<double>(), 0.0);
+    EXPECT_NEAR(s["simulated_s"].get<double>(), 0.5, step_s);
+  }
+  // Physics alone holds the commands at their defaults: the base stays where it was put.
+  EXPECT_LT(stages["physics"]["base_moved_m"].get<double>(), 0.005);
+  for (const char* added : {"sensors", "controller", "striper"})
+    EXPECT_TRUE(json["increments_wall_ms_per_simulated_s"].contains(added)) << added;
+  EXPECT_GT(json["peak_memory_mib"].get<double>(), 0.0);
+  EXPECT_GT(json["startup_s"].get<double>(), 0.0);
+  const double ratio = json["full_to_physics_ratio"].get<double>();
+  EXPECT_GT(ratio, 0.0);
+  EXPECT_LE(ratio, 1.5);
+}
+
+TEST(Bench, WritesJsonToAFile) {
+  ScratchDir dir;
+  const fs::path file = dir / "bench.json";
+  const auto run = runHerbert({"bench", kGrip, "--seconds", "0.1", "--json", file.string()});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("physics alone"), std::string::npos) << run.out;
+  const auto json = nlohmann::json::parse(readFile(file));
+  EXPECT_EQ(json["stages"].size(), 4u);
+}
+
+TEST(Bench, BadOptionsExitTwo) {
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"bench", kGrip, "--seconds", "0"},
+           {"bench", kGrip, "--seconds", "-1"},
+           {"bench", kGrip, "--seconds", "soon"},
+           {"bench", kGrip, "--seed", "-1"},
+           {"bench", kGrip, "--bogus"},
+           {"bench", kGrip, "--json"},
+           {"bench", kGrip, "--seconds", "0.1", "--json", "/no/such/directory/bench.json"},
+       }) {
+    const auto run = runHerbert(args);
+    EXPECT_EQ(run.status, 2) << args.back() << ": " << run.err;
+    EXPECT_FALSE(run.err.empty()) << args.back();
+    EXPECT_EQ(run.out, "") << args.back();
+  }
+}
+
+TEST(Bench, BadScenarioExitsTwoWithItsLine) {
+  const std::string bad = "tests/data/broken/scenario_bad_enum.yaml";
+  const auto run = runHerbert({"bench", bad, "--seconds", "0.1"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_TRUE(run.err.starts_with(bad + ":10: ")) << run.err;
+  EXPECT_EQ(run.out, "");
+  const auto missing = runHerbert({"bench", "scenarios/no_such_scenario.yaml"});
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_TRUE(missing.err.starts_with("scenarios/no_such_scenario.yaml: ")) << missing.err;
+}
+
+}  // namespace
+}  // namespace herbert
