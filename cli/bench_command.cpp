@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "cli/bench_stages.hpp"
 #include "cli/exit_status.hpp"
@@ -32,9 +33,11 @@ struct Bench {
   std::uint64_t seed = 0;
   double rate_hz = 0.0;
   double seconds = 0.0;
+  int repeats = 1;
   int cpu = -1;
   double startup_s = 0.0;
-  std::array<StageRun, 4> stages;
+  std::array<StageRun, 4> stages;                  ///< each stage's fastest run
+  std::array<std::vector<double>, 4> all_wall_s;  ///< every run's wall time, in order
   double peak_memory_mib = 0.0;
 
   double fullToPhysics() const {
@@ -45,17 +48,20 @@ struct Bench {
 
 ordered_json toJson(const Bench& b) {
   ordered_json stages = ordered_json::object();
-  for (const StageRun& s : b.stages)
+  for (std::size_t i = 0; i < b.stages.size(); ++i) {
+    const StageRun& s = b.stages[i];
     stages[std::string(stageName(s.stages))] = {
         {"simulated_s", s.simulated_s},
         {"steps", s.steps},
         {"wall_s", s.wall_s},
+        {"wall_s_of_each_run", b.all_wall_s[i]},
         {"cpu_s", s.cpu_s},
         {"real_time_factor", s.realTimeFactor()},
         {"wall_ms_per_simulated_s", s.msPerSimulatedSecond()},
         {"build_s", s.build_s},
         {"base_moved_m", s.base_moved_m},
     };
+  }
   ordered_json increments = ordered_json::object();
   for (std::size_t i = 1; i < b.stages.size(); ++i)
     increments[kAdds[i]] = b.stages[i].msPerSimulatedSecond() - b.stages[i - 1].msPerSimulatedSecond();
@@ -64,6 +70,7 @@ ordered_json toJson(const Bench& b) {
       {"seed", b.seed},
       {"physics_rate_hz", b.rate_hz},
       {"seconds", b.seconds},
+      {"repeats", b.repeats},
       {"cpu", b.cpu},
       {"stages", stages},
       {"increments_wall_ms_per_simulated_s", increments},
@@ -78,7 +85,7 @@ std::string table(const Bench& b) {
                                                          "+ striper (full loop)"};
   std::ostringstream out;
   out << std::fixed << std::setprecision(3) << b.scenario << " seed " << b.seed << ", " << b.seconds
-      << " simulated s per stage at " << std::setprecision(0) << b.rate_hz << " Hz, on "
+      << " simulated s per stage (fastest of " << b.repeats << ") at " << std::setprecision(0) << b.rate_hz << " Hz, on "
       << (b.cpu >= 0 ? "CPU " + std::to_string(b.cpu) : std::string("an unpinned CPU")) << '\n';
   out << std::left << std::setw(24) << "stage" << std::right << std::setw(10) << "sim s" << std::setw(10) << "wall s"
       << std::setw(12) << "real time" << std::setw(14) << "ms/sim s" << std::setw(14) << "+ ms/sim s" << '\n';
@@ -105,12 +112,14 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& options) {
   bench->add_option("SCENARIO", options.scenario_file, "Scenario file (default scenarios/office.yaml)");
   bench->add_option("--seconds", options.seconds, "Simulated seconds each stage runs (default 20)")
       ->check(CLI::PositiveNumber);
+  bench->add_option("--repeats", options.repeats, "Runs of each stage, the fastest reported (default 3)")
+      ->check(CLI::Range(1, 100));
   addSeedOption(*bench, options.seed);
   bench->add_option("--json", options.json_file, "Also write the numbers as JSON to FILE ('-': stdout, the table to stderr)");
   bench->footer(
       "Four fresh trials of the same scenario and seed, each stepped for the simulated seconds asked: physics alone "
       "(commands held at their defaults), + every sensor but the striper, + the controller, + the striper (what "
-      "`herbert run` does). Start-up is the time to build one trial (world, robot, striper GL context, colony). "
+      "`herbert run` does); each is run --repeats times and its fastest run reported. Start-up is the time to build one trial (world, robot, striper GL context, colony). "
       "The process is pinned to one CPU. Exit status: 0 measured, 2 bad input or usage, 1 internal error.");
   return bench;
 }
@@ -141,10 +150,17 @@ int benchScenario(const BenchOptions& options) {
   bench.seed = options.seed.value_or(def.seed);
   bench.rate_hz = def.physics_rate_hz;
   bench.seconds = options.seconds;
+  bench.repeats = options.repeats;
   bench.cpu = pinToOneCpu();  // before the first GL context starts its threads
   try {
     bench.startup_s = timeStartUp(def, bench.seed);
-    for (std::size_t i = 0; i < kStages.size(); ++i) bench.stages[i] = runStage(def, bench.seed, kStages[i], options.seconds);
+    // Round by round, so a burst of load elsewhere on the machine hits every stage alike.
+    for (int round = 0; round < options.repeats; ++round)
+      for (std::size_t i = 0; i < kStages.size(); ++i) {
+        const StageRun run = runStage(def, bench.seed, kStages[i], options.seconds);
+        bench.all_wall_s[i].push_back(run.wall_s);
+        if (round == 0 || run.wall_s < bench.stages[i].wall_s) bench.stages[i] = run;
+      }
   } catch (const InputError& e) {  // input only the trial itself could find wrong (a mesh, say)
     std::cerr << e.what() << '\n';
     return kExitBadInput;

@@ -1,5 +1,5 @@
 #pragma once
-// `herbert bench [SCENARIO] [--seconds S] [--seed N] [--json FILE]`: the real-time factor of one
+// `herbert bench [SCENARIO] [--seconds S] [--repeats N] [--seed N] [--json FILE]`: the real-time factor of one
 // scenario's trial loop, stage by stage (physics alone, + sensors, + controller, + striper), on
 // one core, with its start-up time and peak memory (issue 8, part 1). A benchmark, not a test:
 // its numbers are the machine's, and nothing checks them.
@@ -14,6 +14,7 @@ namespace herbert::cli {
 struct BenchOptions {
   std::string scenario_file = "scenarios/office.yaml";
   double seconds = 20.0;              ///< simulated seconds each stage runs
+  int repeats = 3;                    ///< runs of each stage; the fastest is reported
   std::optional<std::uint64_t> seed;  ///< unset = the scenario's own seed
   std::string json_file;              ///< empty = no JSON; "-" = JSON on stdout (the table on stderr)
 };

@@ -5,7 +5,7 @@
 //   herbert sense SCENARIO [--seed N] [--at T]
 //   herbert sensor-pictures [--out DIR] [--unit-seed N]
 //   herbert plot SCENARIO RUN_DIR [--out DIR]
-//   herbert bench [SCENARIO] [--seconds S] [--seed N] [--json FILE]
+//   herbert bench [SCENARIO] [--seconds S] [--repeats N] [--seed N] [--json FILE]
 // Exit status (exit_status.hpp): 0 ran, 2 bad input or usage, 1 internal error. No exception
 // leaves main.
 

@@ -14,6 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using test_support::runHerbert;
+using test_support::readFile;
 using test_support::ScratchDir;
 
 constexpr const char* kGrip = "tests/data/colony/grip.yaml";
@@ -34,6 +35,7 @@ TEST(Bench, ReportsEveryStageAsJson) {
     EXPECT_GT(s["real_time_factor"].get<double>(), 0.0);
     EXPECT_GT(s["wall_ms_per_simulated_s"].get<double>(), 0.0);
     EXPECT_NEAR(s["simulated_s"].get<double>(), 0.5, step_s);
+    EXPECT_EQ(s["wall_s_of_each_run"].size(), 3u);  // --repeats defaults to 3
   }
   // Physics alone holds the commands at their defaults: the base stays where it was put.
   EXPECT_LT(stages["physics"]["base_moved_m"].get<double>(), 0.005);
@@ -49,7 +51,7 @@ TEST(Bench, ReportsEveryStageAsJson) {
 TEST(Bench, WritesJsonToAFile) {
   ScratchDir dir;
   const fs::path file = dir / "bench.json";
-  const auto run = runHerbert({"bench", kGrip, "--seconds", "0.1", "--json", file.string()});
+  const auto run = runHerbert({"bench", kGrip, "--seconds", "0.1", "--repeats", "1", "--json", file.string()});
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find("physics alone"), std::string::npos) << run.out;
   const auto json = nlohmann::json::parse(readFile(file));
@@ -63,6 +65,7 @@ TEST(Bench, BadOptionsExitTwo) {
            {"bench", kGrip, "--seconds", "soon"},
            {"bench", kGrip, "--seed", "-1"},
            {"bench", kGrip, "--bogus"},
+           {"bench", kGrip, "--repeats", "0"},
            {"bench", kGrip, "--json"},
            {"bench", kGrip, "--seconds", "0.1", "--json", "/no/such/directory/bench.json"},
        }) {
