@@ -11,7 +11,7 @@ using test_support::runHerbert;
 
 TEST(Usage, HelpOnEverySubcommandExitsZero) {
   for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
-           {"--help"}, {"run", "--help"}, {"check", "--help"}, {"-h"}}) {
+           {"--help"}, {"run", "--help"}, {"check", "--help"}, {"bench", "--help"}, {"-h"}}) {
     const auto run = runHerbert(args);
     EXPECT_EQ(run.status, 0) << args[0] << ": " << run.err;
     EXPECT_NE(run.out.find("Usage"), std::string::npos) << run.out;
