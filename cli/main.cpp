@@ -5,14 +5,14 @@
 //   herbert sense SCENARIO [--seed N] [--at T]
 //   herbert sensor-pictures [--out DIR] [--unit-seed N]
 //   herbert plot SCENARIO RUN_DIR [--out DIR]
+//   herbert bench [SCENARIO] [--seconds S] [--repeats N] [--seed N] [--json FILE]
 //   herbert batch SCENARIO [--trials N] [--jobs J] [--out DIR] [--resume] [--min-success P] [--shard i/n]
 //   herbert merge OUT.sqlite DB...
 //   herbert plot-batch DIR [--out DIR]
 //   herbert report DIR... [--csv] [--html OUT]
 //   herbert ablate SCENARIO [--trials N] [--jobs J] [--out DIR]
 // Exit status (exit_status.hpp): 0 ran, 2 bad input or usage, 1 internal error, 3 a batch below
-// --min-success. No exception
-// leaves main.
+// --min-success. No exception leaves main.
 
 #include <CLI/CLI.hpp>
 #include <exception>
@@ -20,6 +20,7 @@
 
 #include "cli/ablate_command.hpp"
 #include "cli/batch_command.hpp"
+#include "cli/bench_command.hpp"
 #include "cli/check_command.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/merge_command.hpp"
@@ -66,6 +67,8 @@ int dispatch(int argc, char** argv) {
   addReportCommand(app, report_options)->final_callback([&] { status = reportCommand(report_options); });
   AblateOptions ablate_options;
   addAblateCommand(app, ablate_options)->final_callback([&] { status = ablateCommand(ablate_options); });
+  BenchOptions bench_options;
+  addBenchCommand(app, bench_options)->final_callback([&] { status = benchScenario(bench_options); });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
