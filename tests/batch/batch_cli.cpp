@@ -15,16 +15,6 @@
 extern char** environ;
 
 namespace herbert::test_support {
-namespace {
-
-std::string quoted(const std::string& word) {
-  std::string q = "'";
-  for (char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-}  // namespace
-
 std::vector<std::string> tableRows(const std::filesystem::path& db, const std::string& query) {
   sqlite3* handle = nullptr;
   if (sqlite3_open_v2(db.c_str(), &handle, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
@@ -61,20 +51,6 @@ std::vector<std::string> tableRows(const std::filesystem::path& db, const std::s
 
 std::vector<std::string> trialTable(const std::filesystem::path& db) {
   return tableRows(db, "SELECT * FROM trials ORDER BY trial_index");
-}
-
-CliRun runProgram(const std::vector<std::string>& args) {
-  const ScratchDir capture;
-  std::string command;
-  for (const auto& a : args) command += (command.empty() ? "" : " ") + quoted(a);
-  command += " >" + quoted((capture / "out").string()) + " 2>" + quoted((capture / "err").string());
-  const int raw = std::system(command.c_str());
-  CliRun run;
-  if (raw != -1 && WIFEXITED(raw)) run.status = WEXITSTATUS(raw);
-  else if (raw != -1 && WIFSIGNALED(raw)) run.status = 128 + WTERMSIG(raw);
-  run.out = readFile(capture / "out");
-  run.err = readFile(capture / "err");
-  return run;
 }
 
 pid_t startHerbert(const std::vector<std::string>& args) {

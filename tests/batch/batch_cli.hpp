@@ -21,9 +21,6 @@ std::vector<std::string> tableRows(const std::filesystem::path& db, const std::s
 /// The trial table: "SELECT * FROM trials ORDER BY trial_index".
 std::vector<std::string> trialTable(const std::filesystem::path& db);
 
-/// Runs `args` (args[0] the program, looked up in PATH) as runHerbert runs herbert.
-CliRun runProgram(const std::vector<std::string>& args);
-
 /// Starts `herbert args...` without waiting, its output thrown away; returns its pid.
 pid_t startHerbert(const std::vector<std::string>& args);
 

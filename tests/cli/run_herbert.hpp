@@ -14,5 +14,11 @@ struct CliRun {
 };
 
 CliRun runHerbert(const std::vector<std::string>& args);
+/// Runs `args` (args[0] the program, looked up in PATH) as runHerbert runs herbert.
+CliRun runProgram(const std::vector<std::string>& args);
+/// Runs a shell command line, stdout and stderr captured, as runHerbert runs herbert.
+CliRun runShell(const std::string& command);
+/// One word for /bin/sh, whatever it holds.
+std::string shellQuoted(const std::string& word);
 
 }  // namespace herbert::test_support

@@ -33,22 +33,4 @@ int countPixels(const std::filesystem::path& png, bool (*keep)(int r, int g, int
   return n;
 }
 
-std::string shellQuoted(const std::string& word) {
-  std::string q = "'";
-  for (char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-CliRun runShell(const std::string& command) {
-  const ScratchDir capture;
-  const std::string line = command + " >" + shellQuoted((capture / "out").string()) + " 2>" + shellQuoted((capture / "err").string());
-  const int raw = std::system(line.c_str());
-  CliRun run;
-  if (raw != -1 && WIFEXITED(raw)) run.status = WEXITSTATUS(raw);
-  else if (raw != -1 && WIFSIGNALED(raw)) run.status = 128 + WTERMSIG(raw);
-  run.out = readFile(capture / "out");
-  run.err = readFile(capture / "err");
-  return run;
-}
-
 }  // namespace herbert::test_support

@@ -18,10 +18,4 @@ CliRun reachBatch(const std::filesystem::path& dir);
 /// A PNG's pixels as 8-bit r, g, b; the count of those for which `keep(r, g, b)` holds.
 int countPixels(const std::filesystem::path& png, bool (*keep)(int r, int g, int b));
 
-/// Runs a shell command line, stdout and stderr captured, as runHerbert runs herbert.
-CliRun runShell(const std::string& command);
-
-/// One word for /bin/sh, whatever it holds.
-std::string shellQuoted(const std::string& word);
-
 }  // namespace herbert::test_support
