@@ -1,21 +1,12 @@
 #include "batch/ablation.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <iostream>
 
+#include "batch/experiment_report.hpp"
 #include "controller/herbert_wiring.hpp"
 
 namespace herbert::batch {
-namespace {
-
-std::string fixed3(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3f", v);
-  return text;
-}
-
-}  // namespace
 
 std::vector<std::string> boardsToAblate(const scenario::ScenarioDef& def) {
   std::vector<std::string> boards;

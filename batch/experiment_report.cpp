@@ -6,13 +6,14 @@
 #include "batch/results_db.hpp"
 
 namespace herbert::batch {
-namespace {
 
 std::string fixed3(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3f", v);
   return text;
 }
+
+namespace {
 
 /// A CSV field, quoted when it holds a comma, a quote or a newline (RFC 4180).
 std::string csvField(const std::string& text) {

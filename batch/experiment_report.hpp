@@ -27,5 +27,7 @@ ReportRow reportRow(const std::string& dir);
 std::string markdownTable(const std::vector<ReportRow>& rows);
 /// scenario,trials,successes,rate,low,high,reference_rate,reference_trials,reference_source,verdict
 std::string csvTable(const std::vector<ReportRow>& rows);
+/// A rate or bound as the tables print it: three decimals.
+std::string fixed3(double v);
 
 }  // namespace herbert::batch
