@@ -8,9 +8,8 @@
 #include "batch/mpi_batch.hpp"
 #include "batch/trial_worker.hpp"
 #include "cli/exit_status.hpp"
+#include "cli/scenario_input.hpp"
 #include "sim/input_error.hpp"
-#include "sim/robot_description.hpp"
-#include "sim/world_def.hpp"
 
 namespace herbert::cli {
 namespace {
@@ -34,11 +33,7 @@ std::optional<batch::Shard> parseShard(const std::string& text) {
 
 std::optional<scenario::ScenarioDef> loadForBatch(const std::string& scenario_file) {
   try {
-    scenario::ScenarioDef def = scenario::loadScenario(scenario_file);
-    // As `herbert run`: the world and robot are checked before anything is written.
-    world::loadWorld(def.world_file);
-    robot::loadRobot(def.robot_file);
-    return def;
+    return loadScenarioAndItsFiles(scenario_file);
   } catch (const InputError& e) {
     std::cerr << e.what() << '\n';
     return std::nullopt;

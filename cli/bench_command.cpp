@@ -12,11 +12,10 @@
 #include "cli/bench_stages.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/seed_option.hpp"
+#include "cli/scenario_input.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/input_error.hpp"
-#include "sim/robot_description.hpp"
 #include "sim/scenario_def.hpp"
-#include "sim/world_def.hpp"
 
 namespace herbert::cli {
 namespace {
@@ -129,9 +128,7 @@ int benchScenario(const BenchOptions& options) {
   scenario::ScenarioDef def;
   std::unique_ptr<AtomicFile> json_file;
   try {
-    def = scenario::loadScenario(options.scenario_file);
-    world::loadWorld(def.world_file);
-    robot::loadRobot(def.robot_file);
+    def = loadScenarioAndItsFiles(options.scenario_file);
   } catch (const InputError& e) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;

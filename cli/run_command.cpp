@@ -10,15 +10,14 @@
 
 #include "cli/exit_status.hpp"
 #include "cli/seed_option.hpp"
+#include "cli/scenario_input.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/control_csv.hpp"
 #include "sim/input_error.hpp"
-#include "sim/robot_description.hpp"
 #include "sim/scenario_def.hpp"
 #include "sim/trace_csv.hpp"
 #include "sim/trial.hpp"
 #include "sim/video_recorder.hpp"
-#include "sim/world_def.hpp"
 
 namespace herbert::cli {
 namespace {
@@ -90,11 +89,7 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& options) {
 int runScenario(const RunOptions& options) {
   scenario::ScenarioDef def;
   try {
-    def = scenario::loadScenario(options.scenario_file);
-    // The trial loads these again; loading them here first means bad input is reported
-    // before the results directory is touched.
-    world::loadWorld(def.world_file);
-    robot::loadRobot(def.robot_file);
+    def = loadScenarioAndItsFiles(options.scenario_file);
   } catch (const InputError& e) {
     std::cerr << e.what() << '\n';
     return kExitBadInput;

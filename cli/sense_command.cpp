@@ -7,12 +7,11 @@
 #include "cli/exit_status.hpp"
 #include "cli/seed_option.hpp"
 #include "cli/striper_command.hpp"
+#include "cli/scenario_input.hpp"
 #include "sim/trial_loop.hpp"
 #include "sim/input_error.hpp"
-#include "sim/robot_description.hpp"
 #include "sim/scenario_def.hpp"
 #include "sim/trial.hpp"
-#include "sim/world_def.hpp"
 
 namespace herbert::cli {
 namespace {
@@ -99,9 +98,7 @@ CLI::App* addSenseCommand(CLI::App& app, SenseOptions& options) {
 int senseScenario(const SenseOptions& options) {
   scenario::ScenarioDef def;
   try {
-    def = scenario::loadScenario(options.scenario_file);
-    world::loadWorld(def.world_file);
-    robot::loadRobot(def.robot_file);
+    def = loadScenarioAndItsFiles(options.scenario_file);
     if (options.at_s > def.duration_s)
       throw InputError(def.file, 0,
                        "--at " + std::to_string(options.at_s) + " s is beyond the scenario's duration_s of " +

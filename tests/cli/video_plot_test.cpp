@@ -2,7 +2,6 @@
 // digest as an unfilmed one; an unwritable video path is refused before anything is written;
 // the plots of a run are drawn, and show what the run's files hold.
 
-#include <cairo.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tests/cli/png_pixels.hpp"
 #include "tests/cli/run_herbert.hpp"
 #include "tests/cli/scratch_dir.hpp"
 
@@ -82,23 +82,6 @@ TEST(Video, AnUnknownCameraIsAUsageError) {
 }
 
 /// Pixels of a PNG for which `keep(r, g, b)` holds.
-template <class Keep>
-int count(const fs::path& png, Keep keep) {
-  const std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> s(
-      cairo_image_surface_create_from_png(png.string().c_str()), cairo_surface_destroy);
-  EXPECT_EQ(cairo_surface_status(s.get()), CAIRO_STATUS_SUCCESS) << png;
-  const int w = cairo_image_surface_get_width(s.get()), h = cairo_image_surface_get_height(s.get());
-  const int stride = cairo_image_surface_get_stride(s.get());
-  const unsigned char* data = cairo_image_surface_get_data(s.get());
-  int n = 0;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const std::uint32_t p = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride)[x];
-      n += keep(static_cast<int>(p >> 16 & 255), static_cast<int>(p >> 8 & 255), static_cast<int>(p & 255));
-    }
-  return n;
-}
-
 bool near(int r, int g, int b, int er, int eg, int eb) {
   constexpr int kTolerance = 1;  // cairo's 8-bit rounding of the palette's levels
   return std::abs(r - er) <= kTolerance && std::abs(g - eg) <= kTolerance && std::abs(b - eb) <= kTolerance;
@@ -129,19 +112,19 @@ TEST(Plot, FiguresShowTheRunsFiles) {
   const auto not_white = [&](int r, int g, int b) { return !white(r, g, b); };
   // Floor plan, 900 px across the 5.6 m it shows (160 px/m): the walls alone, 4 x 5.1 m x
   // 0.1 m, are 52,000 px, so at least 40,000 drawn; the 2 m path is 320 px long, at least 300 blue.
-  EXPECT_GT(count(dir / "base_path.png", not_white), 40000);
-  EXPECT_GT(count(dir / "base_path.png", blue), 300);
+  EXPECT_GT(test_support::countPixels(dir / "base_path.png", not_white), 40000);
+  EXPECT_GT(test_support::countPixels(dir / "base_path.png", blue), 300);
   // Arm plane at 550 px/m: the body's side, 0.23 m x 1.22 m, is 84,000 px grey (at least
   // 60,000 drawn); the square's 1.6 m are 880 px long, at least 600 blue.
-  EXPECT_GT(count(dir / "fingertip_path.png", not_white), 60000);
-  EXPECT_GT(count(dir / "fingertip_path.png", blue), 600);
+  EXPECT_GT(test_support::countPixels(dir / "fingertip_path.png", not_white), 60000);
+  EXPECT_GT(test_support::countPixels(dir / "fingertip_path.png", blue), 600);
   // Timeline: 890 px for 4 s, bars 24 px high, a colour per module in order of first
   // appearance (plot_figures.cpp's palette): TREK and EXTEND 2 s each (10,680 px, less their
   // labels: at least 9,000), STUCK 1 s (5,340 px: at least 4,500).
   const fs::path timeline = dir / "control_timeline.png";
-  EXPECT_GT(count(timeline, [](int r, int g, int b) { return near(r, g, b, 31, 119, 180); }), 9000);
-  EXPECT_GT(count(timeline, [](int r, int g, int b) { return near(r, g, b, 255, 127, 14); }), 9000);
-  EXPECT_GT(count(timeline, [](int r, int g, int b) { return near(r, g, b, 44, 160, 44); }), 4500);
+  EXPECT_GT(test_support::countPixels(timeline, [](int r, int g, int b) { return near(r, g, b, 31, 119, 180); }), 9000);
+  EXPECT_GT(test_support::countPixels(timeline, [](int r, int g, int b) { return near(r, g, b, 255, 127, 14); }), 9000);
+  EXPECT_GT(test_support::countPixels(timeline, [](int r, int g, int b) { return near(r, g, b, 44, 160, 44); }), 4500);
 }
 
 TEST(Plot, AMissingTraceExits2NamingIt) {

@@ -1,6 +1,5 @@
 #include "tests/report/report_support.hpp"
 
-#include <cairo.h>
 #include <sys/wait.h>
 
 #include <cstdint>
@@ -15,22 +14,6 @@ namespace herbert::test_support {
 CliRun reachBatch(const std::filesystem::path& dir) {
   return runHerbert({"batch", kReachScenario, "--trials", std::to_string(kReachTrials), "--jobs", "2", "--keep-traces",
                      "--out", dir.string()});
-}
-
-int countPixels(const std::filesystem::path& png, bool (*keep)(int r, int g, int b)) {
-  const std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> s(
-      cairo_image_surface_create_from_png(png.string().c_str()), cairo_surface_destroy);
-  if (cairo_surface_status(s.get()) != CAIRO_STATUS_SUCCESS) throw std::runtime_error(png.string() + ": not a PNG");
-  const int w = cairo_image_surface_get_width(s.get()), h = cairo_image_surface_get_height(s.get());
-  const int stride = cairo_image_surface_get_stride(s.get());
-  const unsigned char* data = cairo_image_surface_get_data(s.get());
-  int n = 0;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const std::uint32_t p = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride)[x];
-      n += keep(static_cast<int>(p >> 16 & 255), static_cast<int>(p >> 8 & 255), static_cast<int>(p & 255)) ? 1 : 0;
-    }
-  return n;
 }
 
 }  // namespace herbert::test_support

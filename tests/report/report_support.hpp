@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <string>
 
+#include "tests/cli/png_pixels.hpp"
 #include "tests/cli/run_herbert.hpp"
 
 namespace herbert::test_support {
@@ -15,7 +16,5 @@ inline constexpr int kReachTrials = 4;
 /// `herbert batch kReachScenario --trials kReachTrials --jobs 2 --keep-traces --out DIR`.
 CliRun reachBatch(const std::filesystem::path& dir);
 
-/// A PNG's pixels as 8-bit r, g, b; the count of those for which `keep(r, g, b)` holds.
-int countPixels(const std::filesystem::path& png, bool (*keep)(int r, int g, int b));
 
 }  // namespace herbert::test_support
