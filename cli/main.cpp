@@ -11,8 +11,9 @@
 //   herbert plot-batch DIR [--out DIR]
 //   herbert report DIR... [--csv] [--html OUT]
 //   herbert ablate SCENARIO [--trials N] [--jobs J] [--out DIR]
+//   herbert soak SCENARIO [--sim-hours H] [--seed N] [--out DIR] [--max-growth-mib M]
 // Exit status (exit_status.hpp): 0 ran, 2 bad input or usage, 1 internal error, 3 a batch below
-// --min-success. No exception leaves main.
+// --min-success or a soak that failed. No exception leaves main.
 
 #include <CLI/CLI.hpp>
 #include <exception>
@@ -28,6 +29,7 @@
 #include "cli/plot_command.hpp"
 #include "cli/report_command.hpp"
 #include "cli/run_command.hpp"
+#include "cli/soak_command.hpp"
 #include "cli/striper_command.hpp"
 #include "cli/wiring_command.hpp"
 #include "cli/sense_command.hpp"
@@ -67,6 +69,8 @@ int dispatch(int argc, char** argv) {
   addReportCommand(app, report_options)->final_callback([&] { status = reportCommand(report_options); });
   AblateOptions ablate_options;
   addAblateCommand(app, ablate_options)->final_callback([&] { status = ablateCommand(ablate_options); });
+  SoakOptions soak_options;
+  addSoakCommand(app, soak_options)->final_callback([&] { status = soakCommand(soak_options); });
   BenchOptions bench_options;
   addBenchCommand(app, bench_options)->final_callback([&] { status = benchScenario(bench_options); });
   try {
