@@ -10,7 +10,11 @@ function(herbert_test name label)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-set(HERBERT_TEST_AREAS "sim;world;cli;controller;sensors;striper;render;colony;fuzz;batch;report;regression;determinism;soak" CACHE STRING "Which tests/ folders to build")
+# Which tests/ folders to build: every one unless -DHERBERT_TEST_AREAS=... says otherwise (not a
+# cached default, so that a build directory made before a folder was added still builds it).
+if(NOT HERBERT_TEST_AREAS)
+  set(HERBERT_TEST_AREAS "sim;world;cli;controller;sensors;striper;render;colony;fuzz;batch;report;regression;determinism;soak")
+endif()
 foreach(area ${HERBERT_TEST_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
