@@ -58,6 +58,7 @@ std::string experimentJson(const scenario::ExperimentDef& experiment) {
   if (experiment.baseline)
     json["baseline"] = {{"successes", experiment.baseline->successes}, {"trials", experiment.baseline->trials}};
   if (experiment.min_rate_for_regression) json["min_rate_for_regression"] = *experiment.min_rate_for_regression;
+  if (experiment.path_spread_m) json["path_spread_m"] = *experiment.path_spread_m;
   return json.dump();
 }
 
@@ -74,6 +75,7 @@ scenario::ExperimentDef experimentFromJson(const std::string& text) {
     experiment.baseline = scenario::Baseline{b.at("successes").get<std::int64_t>(), b.at("trials").get<std::int64_t>()};
   }
   if (json.contains("min_rate_for_regression")) experiment.min_rate_for_regression = json["min_rate_for_regression"].get<double>();
+  if (json.contains("path_spread_m")) experiment.path_spread_m = json["path_spread_m"].get<double>();
   return experiment;
 }
 

@@ -295,9 +295,13 @@ ControllerDef readController(const yaml::Value& value, bool has_script) {
 
 /// A batch of more trials than this would run for weeks; a larger number is a typo.
 constexpr std::int64_t kMaxTrials = 1000000;
+/// A path spread to state: from 1 mm (the trace's resolution is far finer; below it the spread is
+/// noise) to 100 m (beyond any office).
+constexpr double kMinPathSpread_m = 0.001;
+constexpr double kMaxPathSpread_m = 100.0;
 
 /// `experiment: {trials, report: {rate, trials, source}, baseline: {successes, trials},
-/// min_rate_for_regression}`.
+/// min_rate_for_regression, path_spread_m}`.
 ExperimentDef readExperiment(const yaml::Value& value) {
   yaml::Map map(value);
   ExperimentDef def;
@@ -323,6 +327,7 @@ ExperimentDef readExperiment(const yaml::Value& value) {
     def.baseline = baseline;
   }
   if (auto v = map.optional("min_rate_for_regression")) def.min_rate_for_regression = v->number({0.0, 1.0});
+  if (auto v = map.optional("path_spread_m")) def.path_spread_m = v->number({kMinPathSpread_m, kMaxPathSpread_m});
   map.finish();
   return def;
 }

@@ -104,6 +104,9 @@ struct ExperimentDef {
   std::optional<Baseline> baseline;
   /// `herbert batch` exits 3 below this success rate when no --min-success is given.
   std::optional<double> min_rate_for_regression;
+  /// The successful trials' base paths must lie within this of each other (report 5.4, figure
+  /// 5-15: "near-identical" paths); `herbert report` measures it from the kept traces.
+  std::optional<double> path_spread_m;
 };
 
 struct ScenarioDef {

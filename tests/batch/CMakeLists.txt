@@ -1,5 +1,5 @@
 # herbert::batch in-process: the Wilson interval and the results database.
-herbert_test(batch_unit_tests batch wilson_interval_test.cpp results_db_test.cpp)
+herbert_test(batch_unit_tests batch wilson_interval_test.cpp results_db_test.cpp path_spread_test.cpp)
 target_link_libraries(batch_unit_tests PRIVATE herbert::batch)
 
 # The built `herbert` binary's batch, merge, report and ablate commands, and mpirun on localhost;

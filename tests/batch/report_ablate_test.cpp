@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+#include <algorithm>
 #include <cstdio>
+#include <fstream>
 
 #include "batch/wilson_interval.hpp"
 #include "tests/batch/batch_cli.hpp"
@@ -57,6 +60,40 @@ TEST(Report, StatesEachBatchBesideItsFigureOrBaseline) {
   EXPECT_EQ(csv.out, "scenario,trials,successes,rate,low,high,reference_rate,reference_trials,reference_source,verdict\n"
                      "coin,6," + std::to_string(s_coin) + "," + fixed3(coin.rate) + "," + fixed3(coin.low) + "," + fixed3(coin.high) +
                      ",0.600,10,tests/data/batch/coin.yaml: the area's share of the region," + verdict(0.6, coin) + "\n");
+}
+
+// coin-paths.yaml's robot stands still, so the spread is the largest distance between two
+// successful trials' starts (read back from the first row of each kept trace), to the
+// servos' jitter: 1 mm, chosen.
+TEST(Report, StatesTheBasePathSpreadUnderTheTable) {
+  const ScratchDir dir;
+  ASSERT_EQ(runHerbert({"batch", "tests/data/batch/coin-paths.yaml", "--keep-traces", "--out", dir.path().string()}).status, 0);
+  std::vector<Eigen::Vector2d> starts;
+  for (const auto& row : tableRows(dir / "results.sqlite", "SELECT trial_index FROM trials WHERE outcome = 'success'")) {
+    std::ifstream trace(dir / "trials" / row / "trace.csv");
+    std::string header, first;
+    std::getline(trace, header);
+    std::getline(trace, first);
+    double t = 0, x = 0, y = 0;
+    ASSERT_EQ(std::sscanf(first.c_str(), "%lf,%lf,%lf", &t, &x, &y), 3) << first;  // time_s, base_x_m, base_y_m
+    starts.emplace_back(x, y);
+  }
+  ASSERT_GE(starts.size(), 2u);  // seeds 100..111 draw 4 starts in the area
+  double spread_m = 0;
+  for (const auto& a : starts)
+    for (const auto& b : starts) spread_m = std::max(spread_m, (a - b).norm());
+
+  const auto md = runHerbert({"report", dir.path().string()});
+  ASSERT_EQ(md.status, 0) << md.err;
+  const std::string prefix = "\ncoin-paths: the base paths of " + std::to_string(starts.size()) + " successful trials lie within ";
+  const auto at = md.out.find(prefix);
+  ASSERT_NE(at, std::string::npos) << md.out;
+  const double reported_m = std::stod(md.out.substr(at + prefix.size()));
+  EXPECT_NEAR(reported_m, spread_m, 0.001);
+  EXPECT_TRUE(md.out.ends_with(std::string(" m of each other (stated 0.500 m): ") + (reported_m <= 0.5 ? "within" : "wider") + "\n")) << md.out;
+  // CSV is the table alone.
+  const auto csv = runHerbert({"report", dir.path().string(), "--csv"});
+  EXPECT_EQ(csv.out.find("base paths"), std::string::npos) << csv.out;
 }
 
 TEST(Report, ADirectoryWithoutABatchExitsTwo) {

@@ -47,6 +47,7 @@ const BrokenFile kBrokenFiles[] = {
     {"scenario_script_and_colony.yaml", 10},  // the script's first step
     {"scenario_unknown_wire.yaml", 8},
     {"scenario_experiment_rate.yaml", 9},  // a percentage where a rate 0..1 belongs
+    {"scenario_path_spread.yaml", 8},      // a spread in centimetres where metres belong
     {"scenario_baseline_over.yaml", 8},    // more successes than trials
     {"world_unknown_key.yaml", 11},
     {"world_negative_size.yaml", 14},
