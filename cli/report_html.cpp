@@ -7,6 +7,7 @@
 
 #include "cli/batch_plots.hpp"
 #include "cli/batch_scenario.hpp"
+#include "cli/path_spread_report.hpp"
 #include "sim/input_error.hpp"
 #include "sim/trial.hpp"
 #include "sim/video_recorder.hpp"
@@ -82,6 +83,8 @@ std::string batchSection(const BatchOnDisk& batch, const std::string& heading, c
   std::string html = "<section class=\"batch\" id=\"" + name + "\">\n<h2>" + escaped(heading) + "</h2>\n<p>" +
                      escaped(batch.dir.string()) + ": " + std::to_string(batch.records.size()) + " trials of <code>" +
                      escaped(def.file) + "</code>, seeds from " + std::to_string(batch.identity.seed) + "</p>\n";
+  if (const std::string spread = pathSpreadLine(batch); !spread.empty())
+    html += "<p class=\"spread\">" + escaped(spread.substr(0, spread.size() - 1)) + "</p>\n";
   if (fs::is_directory(batch::tracesDir(batch.dir))) {
     for (const BatchFigure& f : plotBatch(batch, dir / name))
       html += "<figure class=\"plot\"><img src=\"" + name + "/" + f.file.filename().string() + "\" alt=\"" + escaped(f.caption) +
