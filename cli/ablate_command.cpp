@@ -6,6 +6,7 @@
 #include "batch/ablation.hpp"
 #include "cli/batch_command.hpp"
 #include "cli/exit_status.hpp"
+#include "cli/scenario_input.hpp"
 
 namespace herbert::cli {
 
@@ -23,7 +24,7 @@ CLI::App* addAblateCommand(CLI::App& app, AblateOptions& options) {
 }
 
 int ablateCommand(const AblateOptions& options) {
-  const auto def = loadForBatch(options.scenario_file);
+  const auto def = loadScenarioOrSayWhy(options.scenario_file);
   if (!def) return kExitBadInput;
   if (def->controller.kind != scenario::ControllerKind::Colony) {
     std::cerr << options.scenario_file << ": herbert ablate switches the colony's boards off; this scenario is driven by its script\n";

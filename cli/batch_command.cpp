@@ -31,15 +31,6 @@ std::optional<batch::Shard> parseShard(const std::string& text) {
 
 }  // namespace
 
-std::optional<scenario::ScenarioDef> loadForBatch(const std::string& scenario_file) {
-  try {
-    return loadScenarioAndItsFiles(scenario_file);
-  } catch (const InputError& e) {
-    std::cerr << e.what() << '\n';
-    return std::nullopt;
-  }
-}
-
 CLI::App* addBatchCommand(CLI::App& app, BatchOptions& options) {
   CLI::App* batch = app.add_subcommand("batch", "Run many trials of a scenario in worker processes; results in DIR/results.sqlite");
   batch->add_option("SCENARIO", options.scenario_file, "Scenario file (scenarios/*.yaml)")->required();
@@ -65,7 +56,7 @@ CLI::App* addBatchCommand(CLI::App& app, BatchOptions& options) {
 }
 
 int runBatchCommand(const BatchOptions& options) {
-  const auto def = loadForBatch(options.scenario_file);
+  const auto def = loadScenarioOrSayWhy(options.scenario_file);
   if (!def) return kExitBadInput;
   batch::BatchPlan plan;
   plan.trials = options.trials.value_or(def->experiment.trials.value_or(batch::kDefaultTrials));

@@ -40,8 +40,4 @@ int runBatchCommand(const BatchOptions& options);
 CLI::App* addBatchWorkerCommand(CLI::App& app, BatchWorkerOptions& options);
 int runBatchWorker(const BatchWorkerOptions& options);
 
-/// Loads the scenario and checks its world and robot as `herbert run` does; on bad input prints
-/// file:line to stderr and returns nullopt (exit status 2).
-std::optional<scenario::ScenarioDef> loadForBatch(const std::string& scenario_file);
-
 }  // namespace herbert::cli

@@ -87,13 +87,9 @@ CLI::App* addRunCommand(CLI::App& app, RunOptions& options) {
 }
 
 int runScenario(const RunOptions& options) {
-  scenario::ScenarioDef def;
-  try {
-    def = loadScenarioAndItsFiles(options.scenario_file);
-  } catch (const InputError& e) {
-    std::cerr << e.what() << '\n';
-    return kExitBadInput;
-  }
+  const auto loaded = loadScenarioOrSayWhy(options.scenario_file);
+  if (!loaded) return kExitBadInput;
+  const scenario::ScenarioDef& def = *loaded;
   // The video file is opened before the trial, so a path that cannot be written is bad input.
   std::unique_ptr<VideoRecorder> video;
   try {

@@ -10,7 +10,6 @@
 #include "cli/scenario_input.hpp"
 #include "cli/seed_option.hpp"
 #include "sim/atomic_file.hpp"
-#include "sim/input_error.hpp"
 
 namespace herbert::cli {
 namespace {
@@ -66,13 +65,9 @@ CLI::App* addSoakCommand(CLI::App& app, SoakOptions& options) {
 }
 
 int soakCommand(const SoakOptions& options) {
-  scenario::ScenarioDef def;
-  try {
-    def = loadScenarioAndItsFiles(options.scenario_file);
-  } catch (const InputError& e) {
-    std::cerr << e.what() << '\n';
-    return kExitBadInput;
-  }
+  const auto loaded = loadScenarioOrSayWhy(options.scenario_file);
+  if (!loaded) return kExitBadInput;
+  const scenario::ScenarioDef& def = *loaded;
   const std::uint64_t first_seed = options.seed.value_or(def.seed);
   const fs::path out = options.out_dir.empty() ? fs::path("results") / def.name / "soak" : fs::path(options.out_dir);
   fs::create_directories(out);
