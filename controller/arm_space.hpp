@@ -18,9 +18,18 @@
 
 namespace herbert::controller::arm_space {
 
-/// The parking spot: chosen 0.13 m beyond the front edge and 0.66 m up, where the simulated arm
-/// parks (sim/herbert_hardware.hpp).
-inline constexpr HandPosition kHome{.x_m = 0.13, .z_m = 0.66};
+/// The parking spot, the one number behind both the controller's AT-HOME and the simulated arm's
+/// start (sim/herbert_hardware.hpp reads it). "When travelling the robot folds the four links of
+/// the arm against each other causing its hand to be positioned directly in front of the main
+/// body" (3.5); the report gives no coordinates. Chosen for models/herbert.urdf (shoulder 1.0 m
+/// up, 0.2 m out, two 0.6 m links, tips 0.136 m below the wrist): the tips 2.5" beyond the front
+/// edge, so the hand's back edge clears the body by 14 mm, and 34" up, which puts the wrist level
+/// with the shoulder and folds the forearm back down along the upper arm (both 86 degrees from
+/// the horizontal). The elbow then stands 1.6 m up, 19 mm beyond the edge, above the striper
+/// camera and beside it, and no part of the arm sticks out more than 0.13 m in front of the body
+/// (the front parallelogram rod). Checked on the URDF by tests/sim/robot_body_test.cpp (the fold)
+/// and tests/striper/striper_test.cpp (nothing of the arm in the camera's view or the laser's sheet).
+inline constexpr HandPosition kHome{.x_m = 2.5 * behavior::kInch_m, .z_m = 34 * behavior::kInch_m};
 /// AT-HOME: within 2" of the parking spot each way (the "roughly 4 inch square").
 inline constexpr double kAtHomeHalf_m = 2 * behavior::kInch_m;
 /// IN-YARD: chosen within 4" each way.

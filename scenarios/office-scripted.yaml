@@ -19,9 +19,9 @@ failure:
 script:
   - {at_s: 0.0, translate: increase}
   - {at_s: 1.0, translate: hold}
-  - {at_s: 1.5, arm: out_up, fingers: open}
-  - {at_s: 6.5, arm: up}
-  - {at_s: 10.5, arm: out}
+  - {at_s: 1.5, fingers: open}
+  - {at_s: 6.3, arm: out_up}
+  - {at_s: 8.3, arm: out}
   - {at_s: 19.3, arm: down}
   - {at_s: 22.2, arm: stop, fingers: close}
   - {at_s: 23.4, arm: up, fingers: hold}

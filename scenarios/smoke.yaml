@@ -60,9 +60,9 @@ script:
   - {at_s: 1.6, rotate: hold}
   - {at_s: 2.0, rotate: decrease}
   - {at_s: 2.6, rotate: hold}
-  - {at_s: 3.0, arm: out_up, fingers: open}
-  - {at_s: 8.0, arm: up}
-  - {at_s: 12.0, arm: out}
+  - {at_s: 3.0, fingers: open}
+  - {at_s: 7.8, arm: out_up}
+  - {at_s: 9.8, arm: out}
   - {at_s: 20.5, arm: down}
   - {at_s: 23.4, arm: stop, fingers: close}
   - {at_s: 24.6, arm: up, fingers: hold}

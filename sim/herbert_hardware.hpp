@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "controller/arm_space.hpp"
 #include "sim/arm_kinematics.hpp"
 #include "sim/base_drive.hpp"
 #include "sim/body_interface.hpp"
@@ -29,10 +30,10 @@ struct HardwareDef {
   /// Finger pivot (3.2): it lifts off its stop at a backward torque of 3 oz-in (0.021 N m).
   double pivot_trip_torque_nm = 3.0 * 0.278 * 0.0254;
   double pivot_spring_nm_per_rad = 0.5;  ///< chosen: a 1 degree rock costs another 0.009 N m
-  /// AT-HOME park (3.5, figure 3-11): "directly in front of the main body"; the report gives no
-  /// coordinates; chosen 0.13 m beyond the front edge, tips 0.66 m up.
-  double park_beyond_edge_m = 0.13;
-  double park_height_m = 0.66;
+  /// Where the fingertips start: by default the parking spot of AT-HOME (3.5, figure 3-11), the
+  /// controller's own kHome, so the body starts exactly where HOME parks it.
+  double park_beyond_edge_m = controller::arm_space::kHome.x_m;
+  double park_height_m = controller::arm_space::kHome.z_m;
   double start_jaw_separation_m = 0.108;  ///< fully open
 };
 

@@ -42,9 +42,9 @@ TEST(TrialJudge, TheCanOutsideTheGrabZoneWhenTheBaseRestsIsAFailure) {
   EXPECT_NEAR(measure(r, "can_across_m"), 0.1, 0.01);
 }
 
-// Driving into the bench: the parked hand, 0.13 m beyond the base's edge and below the bench
-// top, meets the top's edge first, 2.3 s in (0.97 - 0.13 - 0.3 = 0.54 m at 0.25 m/s after the
-// base's acceleration); the reason names the robot's link and the world's part.
+// Driving into the bench: the parked hand (tips 34" up, kHome) passes over the 0.75 m top, so
+// the base's front edge meets the top's edge, about 2.9 s in (0.97 - 0.3 = 0.67 m at 0.25 m/s
+// after the base's acceleration); the reason names the robot's link and the world's part.
 TEST(TrialJudge, TouchingTheWorldFailsNamingLinkAndPart) {
   const TrialResult r = run("bump.yaml");
   EXPECT_EQ(r.outcome, Outcome::Failure) << r.reason;

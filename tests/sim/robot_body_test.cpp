@@ -43,9 +43,33 @@ TEST(RobotBody, StartsParkedWithClosedLoops) {
   EXPECT_LT(rig.sim->body().maxLoopGap(), 1e-6);
   const auto& g = rig.sim->hardware().geometry();
   const Eigen::Vector3d tips = rig.sim->fingertipCentre();
-  EXPECT_NEAR(tips.x(), g.base_radius_m + 0.13, 1e-6);  // HardwareDef park: 0.13 m beyond the edge
-  EXPECT_NEAR(tips.z(), 0.66, 1e-6);
+  // HardwareDef's park is the controller's parking spot, kHome: 2.5" beyond the edge, 34" up.
+  EXPECT_NEAR(tips.x(), g.base_radius_m + 2.5 * 0.0254, 1e-6);
+  EXPECT_NEAR(tips.z(), 34 * 0.0254, 1e-6);
   EXPECT_NEAR(rig.sim->handPitch(), 0.0, 1e-9);
+}
+
+// Report 3.5: parked, "the robot folds the four links of the arm against each other causing its
+// hand to be positioned directly in front of the main body" (controller/arm_space.hpp, kHome).
+// Expected from herbert_dims.py and kHome (closed form: wrist level with the shoulder, both bars
+// 86 degrees from the horizontal): the elbow 19 mm beyond the front edge and 1.598 m up, above
+// the body's 1.22 m top and the striper (camera 1.26 m, laser 1.44 m); the hand plate's back edge
+// (0.05 m behind the wrist) 14 mm clear of the body; the front parallelogram rod's far end (0.06 m
+// ahead of the wrist, radius 6 mm) the arm's farthest point, 0.1295 m beyond the edge. The old park
+// (0.13 m out, 0.66 m up) put the elbow 0.51 m beyond the edge at 1.26 m.
+TEST(RobotBody, ParksFoldedAboveTheFrontEdge) {
+  test::Rig rig(test::emptyWorld());
+  const auto& body = rig.sim->body();
+  const double edge_m = rig.sim->hardware().geometry().base_radius_m;
+  const Eigen::Vector3d elbow = body.linkFrame("elbow_bracket").translation();
+  EXPECT_NEAR(elbow.x() - edge_m, 0.019, 0.002);
+  EXPECT_NEAR(elbow.z(), 1.598, 0.002);
+  const Eigen::Isometry3d hand = body.linkFrame("hand");
+  EXPECT_NEAR((hand * Eigen::Vector3d(-0.05, 0, 0)).x() - edge_m, 0.014, 0.001);
+  EXPECT_NEAR((hand * Eigen::Vector3d(0.066, 0, 0)).x() - edge_m, 0.1295, 0.001);
+  for (const char* link : {"upper_arm", "rod_upper", "forearm", "rod_fore", "finger_assembly", "jaw_left", "jaw_right",
+                           "hand_ir_left", "hand_ir_right", "tip_switch_left_front", "tip_switch_right_front"})
+    EXPECT_LT(body.linkFrame(link).translation().x() - edge_m, 0.1295) << link;
 }
 
 TEST(RobotBody, JointLimitsStopTheArm) {

@@ -131,6 +131,64 @@ TEST(StriperCanFinding, CanOnBenchIsReportedAcrossTheCoverage) {
         }
 }
 
+/// Pixels of the striper camera's whole view that show a link of the arm, and deflections of the
+/// laser's sweep that could light one (a sample of points along every bar and round the hand,
+/// tested against the sheet's 90-degree fan and its 10 to 68 degree declinations).
+struct ArmInView {
+  int camera_px = 0;
+  int lit_points = 0;
+};
+
+ArmInView armInView(const HardwareDef& hardware) {
+  const std::vector<std::string> arm = {"upper_arm", "rod_upper",       "elbow_bracket", "forearm", "rod_fore",
+                                        "hand",      "finger_assembly", "jaw_left",      "jaw_right"};
+  Rig rig(striperWorld(), {}, 240.0, hardware);
+  sensors::LightStriper striper(*rig.sim, herbertUrdf());
+  const render::Frame view = striper.cameraView(*rig.sim);
+  const auto& objects = striper.scene().objects();
+  ArmInView seen;
+  for (const std::int32_t o : view.object)
+    seen.camera_px += o >= 0 && std::find(arm.begin(), arm.end(), objects[static_cast<std::size_t>(o)].name) != arm.end();
+  const sensors::StriperDef def;
+  const Eigen::Isometry3d laser_inv = rig.sim->body().linkFrame("laser_emitter").inverse();
+  const auto& body = rig.sim->body();
+  // Bars from their link origin 0.6 m along x; the hand's plate, crossbar and jaw tips.
+  std::vector<Eigen::Vector3d> points;
+  for (const char* bar : {"upper_arm", "rod_upper", "forearm", "rod_fore"})
+    for (int k = 0; k <= 20; ++k) points.push_back(body.linkFrame(bar) * Eigen::Vector3d(0.03 * k, 0, 0));
+  for (double x : {-0.05, 0.0, 0.05})
+    for (double y : {-0.07, 0.0, 0.07}) {
+      points.push_back(body.linkFrame("hand") * Eigen::Vector3d(x, y, -0.035));
+      points.push_back(body.linkFrame("hand") * Eigen::Vector3d(x, y, -0.136));
+    }
+  for (const Eigen::Vector3d& p : points) {
+    const Eigen::Vector3d d = laser_inv * p;
+    const double declination = std::atan2(-d.z(), d.x());
+    const double across = std::atan2(std::abs(d.y()), std::hypot(d.x(), d.z()));
+    seen.lit_points += d.x() > 0 && declination >= def.top_declination_rad &&
+                       declination <= def.top_declination_rad + def.sweep_span_rad && across <= def.sheet_fan_rad / 2;
+  }
+  return seen;
+}
+
+// Report 3.5: the parked arm is folded "directly in front of the main body"
+// (controller/arm_space.hpp, kHome), beside and above the striper (camera 0.21 m left of the
+// arm's plane, 60 degrees across; laser 0.12 m left, sheet 90 degrees wide): the camera sees no
+// pixel of it and no deflection of the laser's sweep falls on it (expected 0 and 0, exactly).
+// The old park, tips 0.13 m out and 0.66 m up, threw the elbow 0.51 m out at camera height into
+// the right part of the view: it must show here, or the test could not tell.
+TEST(StriperGeometry, TheParkedArmIsOutOfTheCameraAndLaser) {
+  const ArmInView parked = armInView({});
+  EXPECT_EQ(parked.camera_px, 0);
+  EXPECT_EQ(parked.lit_points, 0);
+  HardwareDef old_park;
+  old_park.park_beyond_edge_m = 0.13;
+  old_park.park_height_m = 0.66;
+  const ArmInView old = armInView(old_park);
+  EXPECT_GT(old.camera_px, 0);
+  EXPECT_GT(old.lit_points, 0);
+}
+
 // Figure 4-7: the camera sits left of the laser, so a vertical edge's shadow shows on the left
 // (camera) side of a tall box standing before a white wall; on the right the wall's readings
 // come up to the box.
