@@ -67,7 +67,8 @@ IR_TOP_COUNT, IR_TOP_HEIGHT = 14, 0.95
 # Light-striper (4.1): laser and mirror on top of the robot, camera lower on the tube and to one
 # side, on a short mast at the front edge of the top (chosen). Both clear the body (BASE_HEIGHT,
 # BASE_RADIUS), so nothing of the base hides the view, and sit left of the arm's plane, so the
-# parked arm only crosses the right part of the camera's 60 degrees. The vertical baseline
+# arm folded at its parking spot (controller/arm_space.hpp), its bars within 0.1 m ahead of the
+# striper, stays outside the camera's 60 degrees and the laser's 90. The vertical baseline
 # (0.18 m, chosen) gives the triangulation, the sideways one (0.09 m, chosen) the one-sided
 # shadow of figure 4-7. STRIPER_X places the mast of the base mesh.
 STRIPER_X = 0.14
