@@ -55,7 +55,8 @@ TEST(TipSwitch, TripsBetween1_2And1_6Newtons) {
 TEST(TipSwitch, PressingTheTipsOnATableClosesAFrontTipAndTheWrist) {
   auto w = test::emptyWorld();
   const double top_z = hardware.park_height_m - 0.005;
-  test::addBox(w, "table", {kTipX, 0, top_z / 2}, {0.3, 0.3, top_z});
+  // The table reaches from 5 cm behind the tips forward, clear of the base's front edge.
+  test::addBox(w, "table", {kTipX + 0.1, 0, top_z / 2}, {0.3, 0.3, top_z});
   test::Rig rig(std::move(w), {}, 240.0, hardware);
   const HandSensors hand({}, {});
   rig.run({}, 0.1);

@@ -194,7 +194,8 @@ TEST_F(Behaviors, HomeRetractsAlongADiagonalAndHasNoSatisfactionClause) {
   // Stopped below and beyond home: in and up.
   const Window w = hold(stopped, 2 * s);
   EXPECT_EQ(said("HOME.arm", w), "in-up");
-  stopped.hand = {.x_m = 0.10, .z_m = 0.80};  // above and nearer than home: out and down
+  // Above and nearer than home, outside the AT-HOME square: out and down.
+  stopped.hand = {.x_m = arm_space::kHome.x_m - 0.03, .z_m = arm_space::kHome.z_m + 0.14};
   EXPECT_EQ(said("HOME.arm", hold(stopped, 1 * s)), "out-down");
   // Home reached: it holds the hand there for the rest of its minute ("its internal monostable
   // never gets deliberately reset")...
