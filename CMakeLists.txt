@@ -55,8 +55,9 @@ endif()
 # The brain first: the world (sim/) drives it through the body interface.
 add_subdirectory(controller)
 add_subdirectory(sim)
-# batch/ (many trials in worker processes or MPI ranks) before the command line that runs it.
-foreach(part batch cli)
+# batch/ (many trials in worker processes or MPI ranks) and peer/ (the scene in MuJoCo, for
+# `herbert bench-peer`) before the command line that runs them.
+foreach(part batch peer cli)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/bench_stages.hpp"
+#include "cli/bench_throughput.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/seed_option.hpp"
 #include "cli/scenario_input.hpp"
@@ -109,22 +110,34 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& options) {
   CLI::App* bench = app.add_subcommand(
       "bench", "Measure a trial's real-time factor stage by stage on one core, its start-up time and peak memory");
   bench->add_option("SCENARIO", options.scenario_file, "Scenario file (default scenarios/office.yaml)");
-  bench->add_option("--seconds", options.seconds, "Simulated seconds each stage runs (default 20)")
+  CLI::Option* seconds = bench->add_option("--seconds", options.seconds, "Simulated seconds each stage runs (default 20)")
       ->check(CLI::PositiveNumber);
-  bench->add_option("--repeats", options.repeats, "Runs of each stage, the fastest reported (default 3)")
+  bench->add_option("--repeats", options.repeats,
+                    "Runs of each stage (default 3) or, with --throughput, of each batch (default 1), the fastest reported")
       ->check(CLI::Range(1, 100));
   addSeedOption(*bench, options.seed);
   bench->add_option("--json", options.json_file, "Also write the numbers as JSON to FILE ('-': stdout, the table to stderr)");
+  CLI::Option* throughput = bench->add_flag(
+      "--throughput", options.throughput,
+      "Instead: run the scenario's batch (herbert batch) with --jobs 1 and --jobs 2 and compare trials per minute");
+  bench->add_option("--trials", options.trials, "With --throughput: trials per batch (default 8)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000}))
+      ->needs(throughput);
+  throughput->excludes(seconds);
+  throughput->excludes(bench->get_option("--seed"));
   bench->footer(
       "Four fresh trials of the same scenario and seed, each stepped for the simulated seconds asked: physics alone "
       "(commands held at their defaults), + every sensor but the striper, + the controller, + the striper (what "
       "`herbert run` does); each is run --repeats times and its fastest run reported. A scripted scenario has no striper (as in "
       "`herbert run`): its last two stages are the same. Start-up is the time to build one trial (world, robot, striper GL context, colony). "
-      "The process is pinned to one CPU. Exit status: 0 measured, 2 bad input or usage, 1 internal error.");
+      "The process is pinned to one CPU. With --throughput the batches run as child processes, unpinned, into a temporary "
+      "directory, each timed from start to exit (start-up, every trial and the database included); rounds alternate "
+      "--jobs 1 and --jobs 2. Exit status: 0 measured, 2 bad input or usage, 1 internal error.");
   return bench;
 }
 
 int benchScenario(const BenchOptions& options) {
+  if (options.throughput) return benchThroughput(options);
   scenario::ScenarioDef def;
   std::unique_ptr<AtomicFile> json_file;
   try {
@@ -148,12 +161,12 @@ int benchScenario(const BenchOptions& options) {
   bench.seed = options.seed.value_or(def.seed);
   bench.rate_hz = def.physics_rate_hz;
   bench.seconds = options.seconds;
-  bench.repeats = options.repeats;
+  bench.repeats = options.repeats.value_or(3);
   bench.cpu = pinToOneCpu();  // before the first GL context starts its threads
   try {
     bench.startup_s = timeStartUp(def, bench.seed);
     // Round by round, so a burst of load elsewhere on the machine hits every stage alike.
-    for (int round = 0; round < options.repeats; ++round)
+    for (int round = 0; round < bench.repeats; ++round)
       for (std::size_t i = 0; i < kStages.size(); ++i) {
         const StageRun run = runStage(def, bench.seed, kStages[i], options.seconds);
         bench.all_wall_s[i].push_back(run.wall_s);

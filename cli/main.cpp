@@ -6,6 +6,8 @@
 //   herbert sensor-pictures [--out DIR] [--unit-seed N]
 //   herbert plot SCENARIO RUN_DIR [--out DIR]
 //   herbert bench [SCENARIO] [--seconds S] [--repeats N] [--seed N] [--json FILE]
+//   herbert bench [SCENARIO] --throughput [--trials N] [--repeats N] [--json FILE]
+//   herbert bench-peer [SCENARIO] [--seconds S] [--repeats N] [--seed N] [--json FILE]   (with MuJoCo)
 //   herbert batch SCENARIO [--trials N] [--jobs J] [--out DIR] [--resume] [--min-success P] [--shard i/n]
 //   herbert merge OUT.sqlite DB...
 //   herbert plot-batch DIR [--out DIR]
@@ -21,6 +23,9 @@
 #include "cli/ablate_command.hpp"
 #include "cli/batch_command.hpp"
 #include "cli/bench_command.hpp"
+#ifdef HERBERT_HAVE_MUJOCO
+#include "cli/bench_peer_command.hpp"
+#endif
 #include "cli/check_command.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/merge_command.hpp"
@@ -69,6 +74,10 @@ int dispatch(int argc, char** argv) {
   addAblateCommand(app, ablate_options)->final_callback([&] { status = ablateCommand(ablate_options); });
   BenchOptions bench_options;
   addBenchCommand(app, bench_options)->final_callback([&] { status = benchScenario(bench_options); });
+#ifdef HERBERT_HAVE_MUJOCO
+  BenchPeerOptions peer_options;
+  addBenchPeerCommand(app, peer_options)->final_callback([&] { status = benchPeer(peer_options); });
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -17,3 +17,16 @@ target_link_libraries(video_plot_tests PRIVATE nlohmann_json::nlohmann_json PkgC
 target_include_directories(video_plot_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(video_plot_tests PRIVATE HERBERT_CLI="$<TARGET_FILE:herbert>")
 add_dependencies(video_plot_tests herbert)
+
+# The MuJoCo peer (peer/) and `herbert bench-peer`, where MuJoCo is built: label bench.
+if(TARGET herbert::peer)
+  herbert_test(mujoco_scene_tests bench mujoco_scene_test.cpp)
+  target_link_libraries(mujoco_scene_tests PRIVATE herbert::peer herbert::sim PkgConfig::URDFDOM)
+  target_include_directories(mujoco_scene_tests PRIVATE ${PROJECT_SOURCE_DIR})
+
+  herbert_test(bench_peer_tests bench bench_peer_test.cpp run_herbert.cpp)
+  target_link_libraries(bench_peer_tests PRIVATE nlohmann_json::nlohmann_json)
+  target_include_directories(bench_peer_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(bench_peer_tests PRIVATE HERBERT_CLI="$<TARGET_FILE:herbert>")
+  add_dependencies(bench_peer_tests herbert)
+endif()

@@ -87,5 +87,42 @@ TEST(Bench, BadScenarioExitsTwoWithItsLine) {
   EXPECT_TRUE(missing.err.starts_with("scenarios/no_such_scenario.yaml: ")) << missing.err;
 }
 
+// Two 2 s trials (tests/data/bench/lab-south-wall.yaml) at --jobs 1 and at --jobs 2.
+TEST(BenchThroughput, ReportsTrialsPerMinuteAtOneAndTwoJobs) {
+  const auto run = runHerbert({"bench", "tests/data/bench/lab-south-wall.yaml", "--throughput", "--trials", "2", "--json", "-"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_NE(run.err.find("jobs 2 / jobs 1"), std::string::npos) << run.err;
+  EXPECT_EQ(json["scenario"], "bench-lab");
+  EXPECT_EQ(json["trials"].get<int>(), 2);
+  EXPECT_EQ(json["repeats"].get<int>(), 1);
+  for (const char* jobs : {"1", "2"}) {
+    SCOPED_TRACE(jobs);
+    const auto& j = json["jobs"][jobs];
+    const double wall_s = j["wall_s"].get<double>();
+    ASSERT_GT(wall_s, 0.0);
+    EXPECT_NEAR(j["trials_per_minute"].get<double>(), 60.0 * 2 / wall_s, 1e-9 * 60.0 * 2 / wall_s);
+    EXPECT_EQ(j["wall_s_of_each_run"].size(), 1u);
+    // The batch's own summary line: two trials of bench-lab.
+    EXPECT_NE(j["batch_summary"].get<std::string>().find("bench-lab"), std::string::npos) << j["batch_summary"];
+  }
+  const double ratio = json["jobs_2_over_jobs_1"].get<double>();
+  EXPECT_NEAR(ratio, json["jobs"]["2"]["trials_per_minute"].get<double>() / json["jobs"]["1"]["trials_per_minute"].get<double>(),
+              1e-9 * ratio);
+}
+
+TEST(BenchThroughput, OptionsOfTheOtherModeExitTwo) {
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"bench", kGrip, "--trials", "2"},
+           {"bench", kGrip, "--throughput", "--seconds", "1"},
+           {"bench", kGrip, "--throughput", "--seed", "3"},
+           {"bench", kGrip, "--throughput", "--trials", "0"},
+       }) {
+    const auto run = runHerbert(args);
+    EXPECT_EQ(run.status, 2) << args.back() << ": " << run.err;
+    EXPECT_EQ(run.out, "") << args.back();
+  }
+}
+
 }  // namespace
 }  // namespace herbert

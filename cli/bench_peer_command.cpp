@@ -1,0 +1,204 @@
+#include "cli/bench_peer_command.hpp"
+
+#include <LinearMath/btScalar.h>
+
+#include <array>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "cli/bench_peer_runs.hpp"
+#include "cli/bench_stages.hpp"
+#include "cli/exit_status.hpp"
+#include "cli/scenario_input.hpp"
+#include "cli/seed_option.hpp"
+#include "sim/atomic_file.hpp"
+#include "sim/input_error.hpp"
+
+namespace herbert::cli {
+namespace {
+
+using nlohmann::ordered_json;
+
+enum Engine { kBullet = 0, kMujoco = 1 };
+
+struct PeerBench {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  double rate_hz = 0.0;
+  double seconds = 0.0;
+  int repeats = 1;
+  int cpu = -1;
+  std::array<EngineRun, 2> fastest;
+  std::array<std::vector<double>, 2> all_wall_s;
+  StartComparison start;
+
+  /// How many times faster Bullet steps than MuJoCo: MuJoCo's time per step over Bullet's.
+  double bulletOverMujoco() const {
+    const double bullet = fastest[kBullet].usPerStep();
+    return bullet > 0.0 ? fastest[kMujoco].usPerStep() / bullet : 0.0;
+  }
+};
+
+std::string bulletVersion() {
+  const int v = btGetVersion();
+  return std::to_string(v / 100) + "." + std::to_string(v % 100);
+}
+
+ordered_json runJson(const EngineRun& r, const std::vector<double>& all_wall_s) {
+  ordered_json j = {
+      {"steps", r.steps},
+      {"simulated_s", r.simulated_s},
+      {"wall_s", r.wall_s},
+      {"wall_s_of_each_run", all_wall_s},
+      {"us_per_step", r.usPerStep()},
+      {"real_time_factor", r.realTimeFactor()},
+      {"build_s", r.build_s},
+      {"rays_per_step", r.rays_per_step},
+      {"contacts_at_end", r.contacts},
+      {"base_moved_m", r.base_moved_m},
+  };
+  return j;
+}
+
+ordered_json toJson(const PeerBench& b) {
+  ordered_json bullet = runJson(b.fastest[kBullet], b.all_wall_s[kBullet]);
+  bullet["engine"] = "Bullet " + bulletVersion() + " btMultiBody (double)";
+  bullet["stage"] = "physics + one ray per ring IR";
+  bullet["solver_iterations"] = b.start.bullet_solver_iterations;
+  ordered_json mujoco = runJson(b.fastest[kMujoco], b.all_wall_s[kMujoco]);
+  const peer::MujocoModelSummary& m = b.start.mujoco;
+  mujoco["engine"] = std::string("MuJoCo ") + peer::mujocoVersion();
+  mujoco["stage"] = "mj_step (physics + rangefinders)";
+  mujoco["model"] = {{"bodies", m.bodies},         {"joints", m.joints},          {"dofs", m.dofs},
+                     {"geoms", m.geoms},           {"rangefinders", m.rangefinders}, {"actuators", m.actuators},
+                     {"equalities", m.equalities}, {"solver", m.solver},          {"solver_iterations", m.iterations},
+                     {"solver_tolerance", m.tolerance}, {"integrator", m.integrator}, {"cone", m.cone},
+                     {"timestep_s", m.timestep_s}};
+  mujoco["warnings"] = b.fastest[kMujoco].warnings;
+  return {
+      {"scenario", b.scenario},
+      {"seed", b.seed},
+      {"physics_rate_hz", b.rate_hz},
+      {"seconds", b.seconds},
+      {"repeats", b.repeats},
+      {"cpu", b.cpu},
+      {"bullet", bullet},
+      {"mujoco", mujoco},
+      {"bullet_over_mujoco_speed", b.bulletOverMujoco()},
+      {"start_rays", {{"rays", b.start.rays.rays},
+                      {"both_hit", b.start.rays.both_hit},
+                      {"one_hit", b.start.rays.one_hit},
+                      {"max_difference_m", b.start.rays.max_difference_m}}},
+  };
+}
+
+std::string table(const PeerBench& b) {
+  const std::array<std::string, 2> labels = {"Bullet " + bulletVersion() + " + ring rays",
+                                             std::string("MuJoCo ") + peer::mujocoVersion() + " + rangefinders"};
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(3) << b.scenario << " seed " << b.seed << ", " << b.seconds
+      << " simulated s per run (fastest of " << b.repeats << ", engines alternating) at " << std::setprecision(0)
+      << b.rate_hz << " Hz, on " << (b.cpu >= 0 ? "CPU " + std::to_string(b.cpu) : std::string("an unpinned CPU"))
+      << '\n';
+  out << std::left << std::setw(32) << "engine" << std::right << std::setw(8) << "steps" << std::setw(10) << "wall s"
+      << std::setw(10) << "us/step" << std::setw(12) << "real time" << std::setw(6) << "rays" << std::setw(10)
+      << "contacts" << '\n';
+  for (int e : {kBullet, kMujoco}) {
+    const EngineRun& r = b.fastest[e];
+    out << std::left << std::setw(32) << labels[e] << std::right << std::setw(8) << r.steps << std::setprecision(3)
+        << std::setw(10) << r.wall_s << std::setprecision(1) << std::setw(10) << r.usPerStep() << std::setw(11)
+        << r.realTimeFactor() << 'x' << std::setw(6) << r.rays_per_step << std::setw(10) << r.contacts << '\n';
+  }
+  const peer::MujocoModelSummary& m = b.start.mujoco;
+  out << std::setprecision(2) << "Bullet / MuJoCo speed: " << b.bulletOverMujoco() << '\n'
+      << "solvers: Bullet sequential impulse, " << b.start.bullet_solver_iterations << " iterations; MuJoCo " << m.solver << ", up to "
+      << m.iterations << " iterations (tolerance " << std::scientific << std::setprecision(0) << m.tolerance
+      << std::fixed << "), " << m.integrator << ", " << m.cone << " cones\n"
+      << "MuJoCo model: " << m.bodies << " bodies, " << m.joints << " joints, " << m.geoms << " geoms, " << m.actuators
+      << " position servos, " << m.equalities << " equalities, " << m.rangefinders << " rangefinders\n"
+      << "start rays: " << b.start.rays.both_hit << " of " << b.start.rays.rays << " hit in both engines, within "
+      << std::setprecision(1) << 1e3 * b.start.rays.max_difference_m << " mm; " << b.start.rays.one_hit << " hit in one only\n";
+  if (!b.fastest[kMujoco].warnings.empty()) out << "MuJoCo warned: " << b.fastest[kMujoco].warnings << '\n';
+  return out.str();
+}
+
+}  // namespace
+
+CLI::App* addBenchPeerCommand(CLI::App& app, BenchPeerOptions& options) {
+  CLI::App* bench = app.add_subcommand(
+      "bench-peer", "Step the scenario's scene in Bullet and in MuJoCo on one core and compare their speed");
+  bench->add_option("SCENARIO", options.scenario_file, "Scenario file (default scenarios/office.yaml)");
+  bench->add_option("--seconds", options.seconds, "Simulated seconds each run steps (default 20)")
+      ->check(CLI::PositiveNumber);
+  bench->add_option("--repeats", options.repeats, "Runs of each engine, alternating, the fastest reported (default 3)")
+      ->check(CLI::Range(1, 100));
+  addSeedOption(*bench, options.seed);
+  bench->add_option("--json", options.json_file, "Also write the numbers as JSON to FILE ('-': stdout, the table to stderr)");
+  bench->footer(
+      "Bullet: a fresh trial of the scenario and seed with its commands at their defaults (base held, arm "
+      "stopped: `herbert bench`'s physics stage) plus one ray per ring IR (30) along its axis every step. "
+      "MuJoCo: the same URDF through MuJoCo's URDF compiler, the same world's walls, furniture and cans where the "
+      "trial put them, the base and driven joints held by position servos, one rangefinder per ring IR, mj_step "
+      "every step. Not equal: the solvers (Bullet's sequential impulse at a fixed iteration count, MuJoCo's "
+      "Newton to a tolerance), contact models (Bullet's margins and friction product, MuJoCo's soft constraints "
+      "and friction maximum, a mesh's convex hull), the trial's own IR cones at 20 Hz (here one ray per IR each "
+      "step in both). The process is pinned to one CPU. Exit status: 0 measured, 2 bad input or usage, 1 internal error.");
+  return bench;
+}
+
+int benchPeer(const BenchPeerOptions& options) {
+  scenario::ScenarioDef def;
+  std::unique_ptr<AtomicFile> json_file;
+  try {
+    def = loadScenarioAndItsFiles(options.scenario_file);
+  } catch (const InputError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  }
+  if (!options.json_file.empty() && options.json_file != "-") {
+    try {
+      json_file = std::make_unique<AtomicFile>(options.json_file);
+    } catch (const std::runtime_error& e) {
+      std::cerr << options.json_file << ": cannot be written: " << e.what() << '\n';
+      return kExitBadInput;
+    }
+  }
+
+  PeerBench bench;
+  bench.scenario = def.name;
+  bench.seed = options.seed.value_or(def.seed);
+  bench.rate_hz = def.physics_rate_hz;
+  bench.seconds = options.seconds;
+  bench.repeats = options.repeats;
+  bench.cpu = pinToOneCpu();
+  try {
+    bench.start = compareAtStart(def, bench.seed);
+    // Engine by engine within each round, so a burst of load elsewhere hits both alike.
+    for (int round = 0; round < options.repeats; ++round)
+      for (int e : {kBullet, kMujoco}) {
+        const EngineRun run = e == kBullet ? runBullet(def, bench.seed, options.seconds)
+                                           : runMujoco(def, bench.seed, options.seconds);
+        bench.all_wall_s[e].push_back(run.wall_s);
+        if (round == 0 || run.wall_s < bench.fastest[e].wall_s) bench.fastest[e] = run;
+      }
+  } catch (const InputError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  }
+
+  const std::string json = toJson(bench).dump(2);
+  (options.json_file == "-" ? std::cerr : std::cout) << table(bench);
+  if (options.json_file == "-") std::cout << json << '\n';
+  if (json_file) {
+    json_file->stream() << json << '\n';
+    json_file->commit();
+  }
+  return kExitRan;
+}
+
+}  // namespace herbert::cli
