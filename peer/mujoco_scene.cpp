@@ -107,10 +107,14 @@ TiXmlElement* addBase(TiXmlElement& worldbody, const robot::RobotDescription& ro
     const urdf::Inertial& in = *root.inertial;
     TiXmlElement* inertial = add(*base, "inertial");
     const urdf::Pose& o = in.origin;
+    // MJCF's fullinertia is in the body's axes: turn the URDF's from its origin's.
+    const Eigen::Matrix3d r = Eigen::Quaterniond(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z).toRotationMatrix();
+    Eigen::Matrix3d tensor;
+    tensor << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    const Eigen::Matrix3d i = r * tensor * r.transpose();
     inertial->SetAttribute("pos", numbers({o.position.x, o.position.y, o.position.z}));
-    inertial->SetAttribute("quat", numbers({o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z}));
     inertial->SetAttribute("mass", numbers({in.mass}));
-    inertial->SetAttribute("fullinertia", numbers({in.ixx, in.iyy, in.izz, in.ixy, in.ixz, in.iyz}));
+    inertial->SetAttribute("fullinertia", numbers({i(0, 0), i(1, 1), i(2, 2), i(0, 1), i(0, 2), i(1, 2)}));
   }
   // Slides first, while the body is still square to the world, then the yaw about its own axis.
   for (int i = 0; i < 3; ++i) {
