@@ -24,7 +24,8 @@ namespace {
 
 using nlohmann::ordered_json;
 
-enum Engine { kBullet = 0, kMujoco = 1 };
+/// The runs of each round, in the order they alternate: each engine alone, then with its rays.
+enum Run { kBulletPhysics = 0, kBullet, kMujocoPhysics, kMujoco, kRuns };
 
 struct PeerBench {
   std::string scenario;
@@ -33,14 +34,14 @@ struct PeerBench {
   double seconds = 0.0;
   int repeats = 1;
   int cpu = -1;
-  std::array<EngineRun, 2> fastest;
-  std::array<std::vector<double>, 2> all_wall_s;
+  std::array<EngineRun, kRuns> fastest;
+  std::array<std::vector<double>, kRuns> all_wall_s;
   StartComparison start;
 
   /// How many times faster Bullet steps than MuJoCo: MuJoCo's time per step over Bullet's.
-  double bulletOverMujoco() const {
-    const double bullet = fastest[kBullet].usPerStep();
-    return bullet > 0.0 ? fastest[kMujoco].usPerStep() / bullet : 0.0;
+  double ratio(Run bullet, Run mujoco, bool cpu_time) const {
+    const auto per_step = [&](Run r) { return cpu_time ? fastest[r].cpuUsPerStep() : fastest[r].usPerStep(); };
+    return per_step(bullet) > 0.0 ? per_step(mujoco) / per_step(bullet) : 0.0;
   }
 };
 
@@ -50,19 +51,20 @@ std::string bulletVersion() {
 }
 
 ordered_json runJson(const EngineRun& r, const std::vector<double>& all_wall_s) {
-  ordered_json j = {
+  return {
       {"steps", r.steps},
       {"simulated_s", r.simulated_s},
       {"wall_s", r.wall_s},
       {"wall_s_of_each_run", all_wall_s},
       {"us_per_step", r.usPerStep()},
+      {"cpu_s", r.cpu_s},
+      {"cpu_us_per_step", r.cpuUsPerStep()},
       {"real_time_factor", r.realTimeFactor()},
       {"build_s", r.build_s},
       {"rays_per_step", r.rays_per_step},
       {"contacts_at_end", r.contacts},
       {"base_moved_m", r.base_moved_m},
   };
-  return j;
 }
 
 ordered_json toJson(const PeerBench& b) {
@@ -70,16 +72,21 @@ ordered_json toJson(const PeerBench& b) {
   bullet["engine"] = "Bullet " + bulletVersion() + " btMultiBody (double)";
   bullet["stage"] = "physics + one ray per ring IR";
   bullet["solver_iterations"] = b.start.bullet_solver_iterations;
+  bullet["physics_alone"] = runJson(b.fastest[kBulletPhysics], b.all_wall_s[kBulletPhysics]);
   ordered_json mujoco = runJson(b.fastest[kMujoco], b.all_wall_s[kMujoco]);
   const peer::MujocoModelSummary& m = b.start.mujoco;
-  mujoco["engine"] = std::string("MuJoCo ") + peer::mujocoVersion();
+  mujoco["engine"] = "MuJoCo " + peer::mujocoVersion();
   mujoco["stage"] = "mj_step (physics + rangefinders)";
+  mujoco["physics_alone"] = runJson(b.fastest[kMujocoPhysics], b.all_wall_s[kMujocoPhysics]);
   mujoco["model"] = {{"bodies", m.bodies},         {"joints", m.joints},          {"dofs", m.dofs},
                      {"geoms", m.geoms},           {"rangefinders", m.rangefinders}, {"actuators", m.actuators},
                      {"equalities", m.equalities}, {"solver", m.solver},          {"solver_iterations", m.iterations},
                      {"solver_tolerance", m.tolerance}, {"integrator", m.integrator}, {"cone", m.cone},
                      {"timestep_s", m.timestep_s}};
-  mujoco["warnings"] = b.fastest[kMujoco].warnings;
+  std::string warnings;
+  for (Run r : {kMujocoPhysics, kMujoco})
+    if (!b.fastest[r].warnings.empty()) warnings += (warnings.empty() ? "" : ", ") + b.fastest[r].warnings;
+  mujoco["warnings"] = warnings;
   return {
       {"scenario", b.scenario},
       {"seed", b.seed},
@@ -89,7 +96,9 @@ ordered_json toJson(const PeerBench& b) {
       {"cpu", b.cpu},
       {"bullet", bullet},
       {"mujoco", mujoco},
-      {"bullet_over_mujoco_speed", b.bulletOverMujoco()},
+      {"bullet_over_mujoco_speed", b.ratio(kBullet, kMujoco, false)},
+      {"bullet_over_mujoco_speed_cpu", b.ratio(kBullet, kMujoco, true)},
+      {"bullet_over_mujoco_speed_physics_alone", b.ratio(kBulletPhysics, kMujocoPhysics, false)},
       {"start_rays", {{"rays", b.start.rays.rays},
                       {"both_hit", b.start.rays.both_hit},
                       {"one_hit", b.start.rays.one_hit},
@@ -98,32 +107,38 @@ ordered_json toJson(const PeerBench& b) {
 }
 
 std::string table(const PeerBench& b) {
-  const std::array<std::string, 2> labels = {"Bullet " + bulletVersion() + " + ring rays",
-                                             std::string("MuJoCo ") + peer::mujocoVersion() + " + rangefinders"};
+  const std::array<std::string, kRuns> labels = {"Bullet " + bulletVersion() + " physics alone", "  + ring rays",
+                                                 "MuJoCo " + peer::mujocoVersion() + " physics alone",
+                                                 "  + rangefinders"};
   std::ostringstream out;
   out << std::fixed << std::setprecision(3) << b.scenario << " seed " << b.seed << ", " << b.seconds
-      << " simulated s per run (fastest of " << b.repeats << ", engines alternating) at " << std::setprecision(0)
+      << " simulated s per run (fastest of " << b.repeats << ", runs alternating) at " << std::setprecision(0)
       << b.rate_hz << " Hz, on " << (b.cpu >= 0 ? "CPU " + std::to_string(b.cpu) : std::string("an unpinned CPU"))
       << '\n';
   out << std::left << std::setw(32) << "engine" << std::right << std::setw(8) << "steps" << std::setw(10) << "wall s"
-      << std::setw(10) << "us/step" << std::setw(12) << "real time" << std::setw(6) << "rays" << std::setw(10)
-      << "contacts" << '\n';
-  for (int e : {kBullet, kMujoco}) {
-    const EngineRun& r = b.fastest[e];
-    out << std::left << std::setw(32) << labels[e] << std::right << std::setw(8) << r.steps << std::setprecision(3)
-        << std::setw(10) << r.wall_s << std::setprecision(1) << std::setw(10) << r.usPerStep() << std::setw(11)
-        << r.realTimeFactor() << 'x' << std::setw(6) << r.rays_per_step << std::setw(10) << r.contacts << '\n';
+      << std::setw(10) << "us/step" << std::setw(12) << "cpu us/step" << std::setw(12) << "real time" << std::setw(6)
+      << "rays" << std::setw(10) << "contacts" << '\n';
+  for (int i = 0; i < kRuns; ++i) {
+    const EngineRun& r = b.fastest[i];
+    out << std::left << std::setw(32) << labels[i] << std::right << std::setw(8) << r.steps << std::setprecision(3)
+        << std::setw(10) << r.wall_s << std::setprecision(1) << std::setw(10) << r.usPerStep() << std::setw(12)
+        << r.cpuUsPerStep() << std::setw(11) << r.realTimeFactor() << 'x' << std::setw(6) << r.rays_per_step
+        << std::setw(10) << r.contacts << '\n';
   }
   const peer::MujocoModelSummary& m = b.start.mujoco;
-  out << std::setprecision(2) << "Bullet / MuJoCo speed: " << b.bulletOverMujoco() << '\n'
-      << "solvers: Bullet sequential impulse, " << b.start.bullet_solver_iterations << " iterations; MuJoCo " << m.solver << ", up to "
-      << m.iterations << " iterations (tolerance " << std::scientific << std::setprecision(0) << m.tolerance
-      << std::fixed << "), " << m.integrator << ", " << m.cone << " cones\n"
+  out << std::setprecision(2) << "Bullet / MuJoCo speed, with the rays: " << b.ratio(kBullet, kMujoco, false)
+      << " (in CPU time " << b.ratio(kBullet, kMujoco, true) << "); physics alone: "
+      << b.ratio(kBulletPhysics, kMujocoPhysics, false) << '\n'
+      << "solvers: Bullet sequential impulse, " << b.start.bullet_solver_iterations << " iterations; MuJoCo " << m.solver
+      << ", up to " << m.iterations << " iterations (tolerance " << std::scientific << std::setprecision(0)
+      << m.tolerance << std::fixed << "), " << m.integrator << ", " << m.cone << " cones\n"
       << "MuJoCo model: " << m.bodies << " bodies, " << m.joints << " joints, " << m.geoms << " geoms, " << m.actuators
       << " position servos, " << m.equalities << " equalities, " << m.rangefinders << " rangefinders\n"
       << "start rays: " << b.start.rays.both_hit << " of " << b.start.rays.rays << " hit in both engines, within "
-      << std::setprecision(1) << 1e3 * b.start.rays.max_difference_m << " mm; " << b.start.rays.one_hit << " hit in one only\n";
-  if (!b.fastest[kMujoco].warnings.empty()) out << "MuJoCo warned: " << b.fastest[kMujoco].warnings << '\n';
+      << std::setprecision(1) << 1e3 * b.start.rays.max_difference_m << " mm; " << b.start.rays.one_hit
+      << " hit in one only\n";
+  for (Run r : {kMujocoPhysics, kMujoco})
+    if (!b.fastest[r].warnings.empty()) out << "MuJoCo warned (" << labels[r] << "): " << b.fastest[r].warnings << '\n';
   return out.str();
 }
 
@@ -140,8 +155,9 @@ CLI::App* addBenchPeerCommand(CLI::App& app, BenchPeerOptions& options) {
   addSeedOption(*bench, options.seed);
   bench->add_option("--json", options.json_file, "Also write the numbers as JSON to FILE ('-': stdout, the table to stderr)");
   bench->footer(
-      "Bullet: a fresh trial of the scenario and seed with its commands at their defaults (base held, arm "
-      "stopped: `herbert bench`'s physics stage) plus one ray per ring IR (30) along its axis every step. "
+      "Each round runs four: Bullet alone, a fresh trial of the scenario and seed with its commands at their "
+      "defaults (base held, arm stopped: `herbert bench`'s physics stage); the same plus one ray per ring IR (30) "
+      "along its axis every step; MuJoCo alone (sensors off); and MuJoCo with its rangefinders. "
       "MuJoCo: the same URDF through MuJoCo's URDF compiler, the same world's walls, furniture and cans where the "
       "trial put them, the base and driven joints held by position servos, one rangefinder per ring IR, mj_step "
       "every step. Not equal: the solvers (Bullet's sequential impulse at a fixed iteration count, MuJoCo's "
@@ -178,13 +194,14 @@ int benchPeer(const BenchPeerOptions& options) {
   bench.cpu = pinToOneCpu();
   try {
     bench.start = compareAtStart(def, bench.seed);
-    // Engine by engine within each round, so a burst of load elsewhere hits both alike.
+    // Run by run within each round, so a burst of load elsewhere hits every run alike.
     for (int round = 0; round < options.repeats; ++round)
-      for (int e : {kBullet, kMujoco}) {
-        const EngineRun run = e == kBullet ? runBullet(def, bench.seed, options.seconds)
-                                           : runMujoco(def, bench.seed, options.seconds);
-        bench.all_wall_s[e].push_back(run.wall_s);
-        if (round == 0 || run.wall_s < bench.fastest[e].wall_s) bench.fastest[e] = run;
+      for (int r = 0; r < kRuns; ++r) {
+        const bool rays = r == kBullet || r == kMujoco;
+        const EngineRun run = r < kMujocoPhysics ? runBullet(def, bench.seed, options.seconds, rays)
+                                                 : runMujoco(def, bench.seed, options.seconds, rays);
+        bench.all_wall_s[r].push_back(run.wall_s);
+        if (round == 0 || run.wall_s < bench.fastest[r].wall_s) bench.fastest[r] = run;
       }
   } catch (const InputError& e) {
     std::cerr << e.what() << '\n';

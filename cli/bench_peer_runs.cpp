@@ -2,6 +2,8 @@
 
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -16,6 +18,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+double threadCpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 std::int64_t stepsFor(const scenario::ScenarioDef& scenario, double seconds) {
   return std::max<std::int64_t>(1, std::llround(seconds * scenario.physics_rate_hz));
@@ -36,7 +44,7 @@ TrialLoop bulletLoop(const scenario::ScenarioDef& scenario, std::uint64_t seed) 
 
 }  // namespace
 
-EngineRun runBullet(const scenario::ScenarioDef& scenario, std::uint64_t seed, double seconds) {
+EngineRun runBullet(const scenario::ScenarioDef& scenario, std::uint64_t seed, double seconds, bool with_rays) {
   EngineRun run;
   const auto built = Clock::now();
   TrialLoop loop = bulletLoop(scenario, seed);
@@ -45,32 +53,37 @@ EngineRun runBullet(const scenario::ScenarioDef& scenario, std::uint64_t seed, d
   std::vector<double> ranges_m;
   const robot::PlanarPose start = loop.sim().body().basePose();
   run.steps = stepsFor(scenario, seconds);
+  const double cpu_before = threadCpu_s();
   const auto stepping = Clock::now();
   for (std::int64_t i = 0; i < run.steps; ++i) {
     if (const auto bad = loop.step()) throw std::runtime_error(*bad);
-    rays.cast(loop.sim(), ranges_m);
+    if (with_rays) rays.cast(loop.sim(), ranges_m);
   }
   run.wall_s = since(stepping);
+  run.cpu_s = threadCpu_s() - cpu_before;
   run.simulated_s = static_cast<double>(run.steps) * loop.sim().step_s();
-  run.rays_per_step = rays.count();
+  run.rays_per_step = with_rays ? rays.count() : 0;
   run.contacts = bulletContacts(loop.sim());
   run.base_moved_m = moved(start, loop.sim().body().basePose());
   return run;
 }
 
-EngineRun runMujoco(const scenario::ScenarioDef& scenario, std::uint64_t seed, double seconds) {
+EngineRun runMujoco(const scenario::ScenarioDef& scenario, std::uint64_t seed, double seconds, bool with_rays) {
   EngineRun run;
   const auto built = Clock::now();
   TrialLoop loop = bulletLoop(scenario, seed);  // only read: where the trial puts everything
   peer::MujocoScene scene(peer::peerSceneOf(loop, scenario));
+  scene.enableSensors(with_rays);
   run.build_s = since(built);
   const robot::PlanarPose start = scene.basePose();
   run.steps = stepsFor(scenario, seconds);
+  const double cpu_before = threadCpu_s();
   const auto stepping = Clock::now();
   for (std::int64_t i = 0; i < run.steps; ++i) scene.step();
   run.wall_s = since(stepping);
+  run.cpu_s = threadCpu_s() - cpu_before;
   run.simulated_s = scene.time_s();
-  run.rays_per_step = scene.rangefinders();
+  run.rays_per_step = with_rays ? scene.rangefinders() : 0;
   run.contacts = scene.contacts();
   run.base_moved_m = moved(start, scene.basePose());
   run.warnings = scene.warnings();

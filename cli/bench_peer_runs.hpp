@@ -16,6 +16,9 @@ struct EngineRun {
   std::int64_t steps = 0;
   double simulated_s = 0.0;
   double wall_s = 0.0;        ///< of the stepping alone (the scene built before)
+  /// CPU time of the stepping thread over the same: less moved than wall time by other
+  /// processes taking the core, not by their share of its caches.
+  double cpu_s = 0.0;
   double build_s = 0.0;       ///< building the scene (not counted above)
   int rays_per_step = 0;      ///< ring rays (Bullet) or rangefinders (MuJoCo)
   int contacts = 0;           ///< contact points after the last step
@@ -23,6 +26,7 @@ struct EngineRun {
   std::string warnings;       ///< MuJoCo's warnings, if any
 
   double usPerStep() const { return steps > 0 ? 1e6 * wall_s / static_cast<double>(steps) : 0.0; }
+  double cpuUsPerStep() const { return steps > 0 ? 1e6 * cpu_s / static_cast<double>(steps) : 0.0; }
   double realTimeFactor() const { return wall_s > 0.0 ? simulated_s / wall_s : 0.0; }
 };
 
@@ -34,11 +38,12 @@ struct RayAgreement {
   double max_difference_m = 0.0;
 };
 
-/// Steps a fresh Bullet trial (TrialLoop, physics stage) plus its ring rays. Throws InputError,
-/// std::runtime_error if the physics diverges.
-EngineRun runBullet(const scenario::ScenarioDef& scenario, std::uint64_t seed, double seconds);
-/// Steps the MuJoCo scene of a fresh trial of the same scenario and seed. Throws as runBullet.
-EngineRun runMujoco(const scenario::ScenarioDef& scenario, std::uint64_t seed, double seconds);
+/// Steps a fresh Bullet trial (TrialLoop, physics stage), with its ring rays or without. Throws
+/// InputError, std::runtime_error if the physics diverges.
+EngineRun runBullet(const scenario::ScenarioDef& scenario, std::uint64_t seed, double seconds, bool with_rays);
+/// Steps the MuJoCo scene of a fresh trial of the same scenario and seed, its sensors (the
+/// rangefinders) on or off. Throws as runBullet.
+EngineRun runMujoco(const scenario::ScenarioDef& scenario, std::uint64_t seed, double seconds, bool with_rays);
 
 /// Both scenes as built, before a step: their ring ranges side by side and their make-up.
 struct StartComparison {

@@ -6,7 +6,6 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -291,7 +290,10 @@ MujocoScene::MujocoScene(const PeerSceneDef& def) {
   }
   data_ = mj_makeData(model_);
   for (int i = 0; i < model_->nsensor; ++i)
-    if (model_->sensor_type[i] == mjSENS_RANGEFINDER) rangefinder_names_.push_back(mj_id2name(model_, mjOBJ_SENSOR, i));
+    if (model_->sensor_type[i] == mjSENS_RANGEFINDER) {
+      rangefinder_names_.push_back(mj_id2name(model_, mjOBJ_SENSOR, i));
+      rangefinder_adr_.push_back(model_->sensor_adr[i]);
+    }
   const auto qposOf = [&](const std::string& joint) {
     const int id = mj_name2id(model_, mjOBJ_JOINT, joint.c_str());
     if (id < 0) throw std::runtime_error("the MuJoCo scene has no joint " + joint);
@@ -316,6 +318,13 @@ MujocoScene::~MujocoScene() {
 
 void MujocoScene::step() { mj_step(model_, data_); }
 
+void MujocoScene::enableSensors(bool on) {
+  if (on)
+    model_->opt.disableflags &= ~mjDSBL_SENSOR;
+  else
+    model_->opt.disableflags |= mjDSBL_SENSOR;
+}
+
 MujocoModelSummary MujocoScene::summary() const {
   static constexpr std::array<const char*, 3> kSolvers = {"PGS", "CG", "Newton"};
   const mjModel& m = *model_;
@@ -339,10 +348,7 @@ MujocoModelSummary MujocoScene::summary() const {
 int MujocoScene::contacts() const { return data_->ncon; }
 double MujocoScene::time_s() const { return data_->time; }
 
-double MujocoScene::range_m(int rangefinder) const {
-  const int id = mj_name2id(model_, mjOBJ_SENSOR, rangefinder_names_.at(rangefinder).c_str());
-  return data_->sensordata[model_->sensor_adr[id]];
-}
+double MujocoScene::range_m(int rangefinder) const { return data_->sensordata[rangefinder_adr_.at(rangefinder)]; }
 
 robot::PlanarPose MujocoScene::basePose() const {
   return {data_->qpos[base_x_], data_->qpos[base_y_], data_->qpos[base_yaw_]};

@@ -65,8 +65,10 @@ class MujocoScene {
   MujocoScene(const MujocoScene&) = delete;
   MujocoScene& operator=(const MujocoScene&) = delete;
 
-  /// One mj_step: physics and every sensor (the rangefinders).
+  /// One mj_step: physics and, unless switched off, every sensor (the rangefinders).
   void step();
+  /// Switches the sensors' evaluation on (as built) or off (mjDSBL_SENSOR).
+  void enableSensors(bool on);
 
   const mjModel_& model() const { return *model_; }
   const mjData_& data() const { return *data_; }
@@ -88,6 +90,7 @@ class MujocoScene {
   mjModel_* model_ = nullptr;
   mjData_* data_ = nullptr;
   std::vector<std::string> rangefinder_names_;
+  std::vector<int> rangefinder_adr_;  ///< each one's place in sensordata
   int base_x_ = -1, base_y_ = -1, base_yaw_ = -1;  ///< qpos addresses
 };
 

@@ -22,7 +22,7 @@ TEST(BenchPeer, ReportsBothEnginesAndTheirRatioAsJson) {
   const auto run = runHerbert({"bench-peer", kLab, "--seconds", "0.25", "--repeats", "2", "--json", "-"});
   ASSERT_EQ(run.status, 0) << run.err;
   const auto json = nlohmann::json::parse(run.out);  // stdout holds only the JSON; the table is on stderr
-  EXPECT_NE(run.err.find("Bullet / MuJoCo speed"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("Bullet / MuJoCo speed, with the rays"), std::string::npos) << run.err;
   EXPECT_EQ(json["scenario"], "bench-lab");
   const double rate_hz = json["physics_rate_hz"].get<double>();
   for (const char* engine : {"bullet", "mujoco"}) {
@@ -31,10 +31,16 @@ TEST(BenchPeer, ReportsBothEnginesAndTheirRatioAsJson) {
     EXPECT_EQ(e["steps"].get<int>(), static_cast<int>(std::lround(0.25 * rate_hz)));
     EXPECT_NEAR(e["simulated_s"].get<double>(), 0.25, 1e-9);
     EXPECT_GT(e["us_per_step"].get<double>(), 0.0);
+    EXPECT_GT(e["cpu_us_per_step"].get<double>(), 0.0);
     EXPECT_GT(e["real_time_factor"].get<double>(), 0.0);
     EXPECT_EQ(e["rays_per_step"].get<int>(), kRingIrs);
     EXPECT_EQ(e["wall_s_of_each_run"].size(), 2u);
     EXPECT_LT(e["base_moved_m"].get<double>(), 0.001);  // both hold the base where it started
+    const auto& alone = e["physics_alone"];
+    EXPECT_EQ(alone["rays_per_step"].get<int>(), 0);
+    EXPECT_EQ(alone["steps"], e["steps"]);
+    EXPECT_GT(alone["us_per_step"].get<double>(), 0.0);
+    EXPECT_EQ(alone["wall_s_of_each_run"].size(), 2u);
   }
   EXPECT_EQ(json["mujoco"]["model"]["rangefinders"].get<int>(), kRingIrs);
   EXPECT_EQ(json["mujoco"]["warnings"], "");
