@@ -138,7 +138,7 @@ std::string table(const Throughput& t) {
       << "trials/min" << '\n';
   for (std::size_t j = 0; j < kJobs.size(); ++j)
     out << std::left << std::setw(6) << kJobs[j] << std::right << std::fixed << std::setprecision(2) << std::setw(10)
-        << t.fastest(j) << std::setprecision(1) << std::setw(14) << t.trialsPerMinute(j) << '\n';
+        << t.fastest(j) << std::setw(14) << t.trialsPerMinute(j) << '\n';
   out << std::setprecision(2) << "jobs 2 / jobs 1: " << t.ratio() << '\n';
   return out.str();
 }

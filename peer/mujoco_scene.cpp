@@ -23,12 +23,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Room for the contacts and constraint rows of the office with its cans (chosen: ten times what
-/// the held scene uses; MuJoCo 2.2 allocates them once, at compile time).
+/// Room for contacts and constraint rows (chosen: about twenty times the 18 contacts of the held
+/// office; MuJoCo 2.2 allocates them once, at compile time, and warns when they overflow).
 constexpr int kMaxContacts = 400;
 constexpr int kMaxConstraintRows = 2000;
-/// MuJoCo's torsional and rolling friction on every geom (its defaults; Bullet's are zero but
-/// the cans' spinning friction).
+/// MuJoCo's default torsional and rolling coefficients, unused at its default condim 3 (sliding
+/// friction only; Bullet gives the cans a spinning friction too). MuJoCo takes the larger of two
+/// geoms' coefficients where Bullet multiplies them.
 constexpr const char* kTorsionalAndRolling = " 0.005 0.0001";
 constexpr const char* kBaseJoints[3] = {"planar_x", "planar_y", "planar_yaw"};
 
