@@ -23,10 +23,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Room for contacts and constraint rows (chosen: about twenty times the 18 contacts of the held
-/// office; MuJoCo 2.2 allocates them once, at compile time, and warns when they overflow).
-constexpr int kMaxContacts = 400;
-constexpr int kMaxConstraintRows = 2000;
+/// Room for contacts and constraint rows (chosen: about five times the 18 contacts and 90 rows of
+/// the held office; MuJoCo 2.2 allocates and clears them at mj_makeData, where larger buffers cost
+/// most of the scene's build time, and warns when they overflow).
+constexpr int kMaxContacts = 100;
+constexpr int kMaxConstraintRows = 500;
 /// MuJoCo's default torsional and rolling coefficients, unused at its default condim 3 (sliding
 /// friction only; Bullet gives the cans a spinning friction too). MuJoCo takes the larger of two
 /// geoms' coefficients where Bullet multiplies them.
