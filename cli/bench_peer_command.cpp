@@ -150,7 +150,7 @@ CLI::App* addBenchPeerCommand(CLI::App& app, BenchPeerOptions& options) {
   bench->add_option("SCENARIO", options.scenario_file, "Scenario file (default scenarios/office.yaml)");
   bench->add_option("--seconds", options.seconds, "Simulated seconds each run steps (default 20)")
       ->check(CLI::PositiveNumber);
-  bench->add_option("--repeats", options.repeats, "Runs of each engine, alternating, the fastest reported (default 3)")
+  bench->add_option("--repeats", options.repeats, "Rounds of the four runs, the fastest of each reported (default 3)")
       ->check(CLI::Range(1, 100));
   addSeedOption(*bench, options.seed);
   bench->add_option("--json", options.json_file, "Also write the numbers as JSON to FILE ('-': stdout, the table to stderr)");
@@ -162,8 +162,9 @@ CLI::App* addBenchPeerCommand(CLI::App& app, BenchPeerOptions& options) {
       "trial put them, the base and driven joints held by position servos, one rangefinder per ring IR, mj_step "
       "every step. Not equal: the solvers (Bullet's sequential impulse at a fixed iteration count, MuJoCo's "
       "Newton to a tolerance), contact models (Bullet's margins and friction product, MuJoCo's soft constraints "
-      "and friction maximum, a mesh's convex hull), the trial's own IR cones at 20 Hz (here one ray per IR each "
-      "step in both). The process is pinned to one CPU. Exit status: 0 measured, 2 bad input or usage, 1 internal error.");
+      "and friction maximum, a mesh's convex hull), the rays (Bullet's stop at the IR's reach and pass through "
+      "the robot; MuJoCo's are unbounded and pass through the base only), and the trial's own IR cones at 20 Hz "
+      "(here one ray per IR each step in both). The process is pinned to one CPU. Exit status: 0 measured, 2 bad input or usage, 1 internal error.");
   return bench;
 }
 
