@@ -9,6 +9,7 @@
 #include "sim/input_error.hpp"
 #include "sim/robot_description.hpp"
 #include "sim/scenario_def.hpp"
+#include "sim/scenario_faults.hpp"
 #include "sim/world_def.hpp"
 #include "sim/yaml_reader.hpp"
 
@@ -31,7 +32,7 @@ void checkFile(const std::string& file) {
   } else if (extension == ".yaml" || extension == ".yml") {
     if (isScenario(file)) {
       const scenario::ScenarioDef def = scenario::loadScenario(file);
-      world::loadWorld(def.world_file);
+      scenario::checkFaultsAgainstWorld(def, world::loadWorld(def.world_file));
       robot::loadRobot(def.robot_file);
     } else {
       world::loadWorld(file);

@@ -1,13 +1,14 @@
 #include "cli/scenario_input.hpp"
 
 #include "sim/robot_description.hpp"
+#include "sim/scenario_faults.hpp"
 #include "sim/world_def.hpp"
 
 namespace herbert::cli {
 
 scenario::ScenarioDef loadScenarioAndItsFiles(const std::string& scenario_file) {
   scenario::ScenarioDef def = scenario::loadScenario(scenario_file);
-  world::loadWorld(def.world_file);
+  scenario::checkFaultsAgainstWorld(def, world::loadWorld(def.world_file));
   robot::loadRobot(def.robot_file);
   return def;
 }

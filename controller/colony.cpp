@@ -27,6 +27,7 @@ Colony::Colony(WiringDef wiring, std::mt19937_64& board_clocks) : wiring_(compil
   for (const ModuleDef& module : def.modules) modules_.emplace_back(module);
   for (const CompiledWire& wire : wiring_.wires) wires_.emplace_back(wire.stale_ns);
   arrived_.resize(wiring_.wires.size());
+  noise_.resize(wiring_.wires.size());
   for (const CompiledNode& node : wiring_.nodes) {
     switch (node.kind) {
       case NodeKind::Suppressor: nodes_.emplace_back(SuppressorNode(node.hold_ns)); break;
@@ -93,7 +94,15 @@ void Colony::runModule(ModuleId id, std::vector<std::pair<WireId, Packet>>& sent
 }
 
 void Colony::deliver(WireId wire, const Packet& packet) {
-  if (wires_[index(wire)].deliver(packet)) arrived_[index(wire)] = packet;
+  const std::size_t w = index(wire);
+  Packet carried = packet;
+  for (const WireNoise& noise : noise_[w]) {
+    if (!noise.covers(now_ns_)) continue;
+    std::optional<Value> value = passThrough(noise, carried.value, noise_draws_);
+    if (!value) return;
+    carried.value = *value;
+  }
+  if (wires_[w].deliver(carried)) arrived_[w] = carried;
 }
 
 void Colony::propagate(std::size_t node_index) {
@@ -189,6 +198,8 @@ void Colony::resetStoppedModules() {
 }
 
 void Colony::setWireFailed(WireId wire, bool failed) { wires_.at(index(wire)).setFailed(failed); }
+
+void Colony::addWireNoise(WireId wire, const WireNoise& noise) { noise_.at(index(wire)).push_back(noise); }
 
 ModuleId Colony::module(std::string_view name) const {
   return found(wiring_.findModule(name), "module", name, wiring_);

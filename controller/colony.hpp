@@ -22,6 +22,7 @@
 #include "controller/packet.hpp"
 #include "controller/trace.hpp"
 #include "controller/wire.hpp"
+#include "controller/wire_noise.hpp"
 #include "sim/body_interface.hpp"
 
 namespace herbert::controller {
@@ -61,6 +62,11 @@ class Colony {
 
   /// Cuts (true) or mends (false) a wire; a cut wire delivers nothing.
   void setWireFailed(WireId wire, bool failed);
+  /// Puts line noise on a wire (an injected fault): every packet put on it while the noise acts,
+  /// a sensor reading, a module's or a node's, may be lost or garbled. A wire may carry several,
+  /// applied in the order given; they draw from setNoiseDraws' stream.
+  void addWireNoise(WireId wire, const WireNoise& noise);
+  void setNoiseDraws(std::mt19937_64 draws) { noise_draws_ = std::move(draws); }
 
   /// The clock drawn for `board`.
   const BoardClock& clock(BoardId board) const { return clocks_[index(board)]; }
@@ -98,6 +104,8 @@ class Colony {
   std::vector<TimeNs> next_run_ns_;             ///< per board
   std::vector<bool> board_on_;                  ///< per board
   std::vector<bool> level_on_;                  ///< per level
+  std::vector<std::vector<WireNoise>> noise_;   ///< per wire
+  std::mt19937_64 noise_draws_;
   TimeNs now_ns_ = 0;
   bool started_ = false;
 };

@@ -38,7 +38,8 @@ double FluxGateCompass::settledHeading(const Eigen::Isometry3d& frame, const Eig
   return wrapHeading(std::atan2(b.y(), b.x()));
 }
 
-body::CompassReading FluxGateCompass::sample(const Eigen::Isometry3d& frame, double time_s, Rng* noise) {
+body::CompassReading FluxGateCompass::sample(const Eigen::Isometry3d& frame, double time_s, Rng* noise,
+                                             double offset_rad) {
   Eigen::Vector2d b = sensedField(frame);
   if (noise) b += def_.noise_ut * Eigen::Vector2d(gaussian(*noise), gaussian(*noise));
   if (!started_) {
@@ -53,7 +54,7 @@ body::CompassReading FluxGateCompass::sample(const Eigen::Isometry3d& frame, dou
   body::CompassReading r;
   r.time_s = time_s;
   r.status = body::SensorStatus::Good;
-  const double heading = wrapHeading(std::atan2(filtered_ut_.y(), filtered_ut_.x()));
+  const double heading = wrapHeading(std::atan2(filtered_ut_.y(), filtered_ut_.x()) + offset_rad);
   r.heading_counts = static_cast<int>(std::lround(heading / (2.0 * std::numbers::pi) * def_.counts)) % def_.counts;
   r.heading_from_north_rad = 2.0 * std::numbers::pi * r.heading_counts / def_.counts;
   return r;

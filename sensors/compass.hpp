@@ -37,8 +37,10 @@ class FluxGateCompass {
   double settledHeading(const Eigen::Isometry3d& compass_frame) const;
   /// The same in a given world field (uT), for surveys that turn the robot on one spot.
   double settledHeading(const Eigen::Isometry3d& compass_frame, const Eigen::Vector3d& field_ut) const;
-  /// Advances the lag to `time_s` and reads. `noise` may be null.
-  body::CompassReading sample(const Eigen::Isometry3d& compass_frame, double time_s, Rng* noise);
+  /// Advances the lag to `time_s` and reads, `offset_rad` clockwise of the truth (an injected
+  /// fault: a twisted mount). `noise` may be null.
+  body::CompassReading sample(const Eigen::Isometry3d& compass_frame, double time_s, Rng* noise,
+                              double offset_rad = 0.0);
 
   const MagneticField& field() const { return field_; }
   const Eigen::Vector2d& hardIron() const { return hard_iron_ut_; }

@@ -9,6 +9,7 @@ namespace herbert::sensors {
 SensorSetDef sensorSetFor(const scenario::ScenarioDef& scenario) {
   SensorSetDef def;
   def.faults = scenario.sensor_faults;
+  def.timed_faults = scenario.faults.sensors;
   const auto& r = scenario.sensor_ranges;
   // A ring's rays reach the same multiple of its range whatever the range is.
   const auto setRange = [](IrRingDef& ring, double range_m) {
@@ -24,7 +25,8 @@ SensorSetDef sensorSetFor(const scenario::ScenarioDef& scenario) {
   return def;
 }
 
-SensorSet::SensorSet(const SensorSetDef& def, const Simulation& sim, std::uint64_t unit_seed, Rng noise)
+SensorSet::SensorSet(const SensorSetDef& def, const Simulation& sim, std::uint64_t unit_seed, Rng noise,
+                     Rng fault_draws)
     : def_(def),
       calibration_(stream(unit_seed, "unit_calibration")),
       bottom_(def.bottom, drawCalibration(def.bottom, calibration_), IrRing::mountsOf(sim.body(), def.bottom),
@@ -32,7 +34,8 @@ SensorSet::SensorSet(const SensorSetDef& def, const Simulation& sim, std::uint64
       top_(def.top, drawCalibration(def.top, calibration_), IrRing::mountsOf(sim.body(), def.top), def.faults),
       hand_(def.hand, def.faults),
       compass_(def.compass, MagneticField(sim.world().def()), calibration_),
-      noise_(std::move(noise)) {}
+      noise_(std::move(noise)),
+      faults_(def.timed_faults, std::move(fault_draws)) {}
 
 void SensorSet::schedule(Scheduler& clock) {
   ring_task_ = clock.add("ir_rings", 1.0 / def_.ring_rate_hz);
@@ -66,12 +69,14 @@ void SensorSet::sampleRings(Simulation& sim) {
   readings_.ir_bottom =
       bottom_.sample<body::kBottomRingSize>(collision, world.materials, world.lights, base, sim.time_s(), &noise_);
   readings_.ir_top = top_.sample<body::kTopRingSize>(collision, world.materials, world.lights, base, sim.time_s(), &noise_);
+  faults_.rings(readings_.ir_bottom, readings_.ir_top);
 }
 
 void SensorSet::sampleHand(Simulation& sim) {
   const auto& world = sim.world().def();
   readings_.hand = hand_.sample(sim.physics().dynamics(), world.materials, world.lights, sim.body(), sim.step_s(),
                                 sim.time_s(), &noise_);
+  faults_.hand(readings_.hand);
 }
 
 void SensorSet::sampleArm(const Simulation& sim) {
@@ -86,7 +91,8 @@ void SensorSet::sampleBase(const Simulation& sim) {
 }
 
 void SensorSet::sampleCompass(const Simulation& sim) {
-  readings_.compass = compass_.sample(sim.body().linkFrame(kCompass), sim.time_s(), &noise_);
+  readings_.compass =
+      compass_.sample(sim.body().linkFrame(kCompass), sim.time_s(), &noise_, faults_.compassOffset(sim.time_s()));
   const bool dead = def_.faults.dead.count(kCompass) > 0, blocked = def_.faults.blocked.count(kCompass) > 0;
   if (dead || blocked) {
     readings_.compass = {};

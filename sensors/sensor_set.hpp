@@ -13,6 +13,7 @@
 #include "sensors/compass.hpp"
 #include "sensors/hand_sensors.hpp"
 #include "sensors/ir_ring.hpp"
+#include "sensors/sensor_fault_injector.hpp"
 #include "sensors/sensor_faults.hpp"
 #include "sim/body_interface.hpp"
 #include "sim/random.hpp"
@@ -39,6 +40,7 @@ struct SensorSetDef {
   double base_rate_hz = 10.0;
   CompassDef compass;
   SensorFaults faults;
+  TimedSensorFaults timed_faults;  ///< the scenario's `faults: sensors` and `faults: compass`
 };
 
 /// The scenario's sensor set-up: its faults and range overrides on the report's figures.
@@ -46,9 +48,9 @@ SensorSetDef sensorSetFor(const scenario::ScenarioDef& scenario);
 
 class SensorSet {
  public:
-  /// Calibrates the unit from `unit_seed`; noise draws from `noise`. The simulation must be
-  /// the one later passed to update() and sampleAll().
-  SensorSet(const SensorSetDef& def, const Simulation& sim, std::uint64_t unit_seed, Rng noise);
+  /// Calibrates the unit from `unit_seed`; noise draws from `noise`, the timed faults' from
+  /// `fault_draws`. The simulation must be the one later passed to update() and sampleAll().
+  SensorSet(const SensorSetDef& def, const Simulation& sim, std::uint64_t unit_seed, Rng noise, Rng fault_draws);
 
   /// Adds one task per sensor group to the loop's scheduler; call once before the first step.
   void schedule(Scheduler& clock);
@@ -76,6 +78,7 @@ class SensorSet {
   HandSensors hand_;
   FluxGateCompass compass_;
   Rng noise_;
+  SensorFaultInjector faults_;
   body::SensorReadings readings_;
   int ring_task_ = -1, hand_task_ = -1, arm_task_ = -1, base_task_ = -1, compass_task_ = -1;
 };

@@ -1,16 +1,34 @@
 #include "sim/colony_brain.hpp"
 
+#include <algorithm>
+
 #include "controller/herbert_wiring.hpp"
 
 namespace herbert {
 
 ColonyBrain::ColonyBrain(const scenario::ControllerDef& def, std::mt19937_64 board_clocks,
-                         const controller::StriperCalibration& striper)
+                         const controller::StriperCalibration& striper, const scenario::FaultsDef& faults,
+                         std::mt19937_64 fault_wires)
     : colony_(std::make_unique<controller::Colony>(controller::herbertWiring(striper), board_clocks)),
       adapter_(*colony_) {
   for (const auto& name : def.boards_off) colony_->setBoardOn(colony_->board(name), false);
   for (const auto& name : def.levels_off) colony_->setLevelOn(colony_->level(name), false);
   for (const auto& name : def.failed_wires) colony_->setWireFailed(colony_->wire(name), true);
+  colony_->setNoiseDraws(std::move(fault_wires));
+  for (const auto& f : faults.wires) {
+    controller::WireNoise noise{.drop = f.drop, .corrupt = f.corrupt, .from_ns = controller::fromSeconds(f.when.from_s)};
+    if (f.when.until_s) noise.until_ns = controller::fromSeconds(*f.when.until_s);
+    colony_->addWireNoise(colony_->wire(f.wire), noise);
+  }
+  for (const auto& f : faults.boards) {
+    const controller::BoardId board = colony_->board(f.board);
+    auto it = std::find_if(dying_.begin(), dying_.end(), [&](const DyingBoard& d) { return d.board == board; });
+    if (it == dying_.end()) {
+      const bool off = std::find(def.boards_off.begin(), def.boards_off.end(), f.board) != def.boards_off.end();
+      it = dying_.insert(dying_.end(), DyingBoard{board, {}, off, false});
+    }
+    it->windows.push_back(f.when);
+  }
   // The resource each drive wire commands; a split bundle's halves say which half.
   for (const auto& drive : colony_->wiring().drives) {
     const std::string resource(controller::toString(drive.resource));
@@ -28,7 +46,17 @@ void ColonyBrain::striperLine(const vision::DisparityLine& line) {
   if (auto packet = adapter_.striperLine(line)) pending_.push_back(*packet);
 }
 
+void ColonyBrain::killBoards(double time_s) {
+  for (DyingBoard& d : dying_) {
+    const bool dead = std::any_of(d.windows.begin(), d.windows.end(), [&](const FaultWindow& w) { return w.covers(time_s); });
+    if (dead == d.dead) continue;
+    d.dead = dead;
+    colony_->setBoardOn(d.board, !dead && !d.switched_off);  // back on, it starts clean (2.3)
+  }
+}
+
 body::ActuatorCommands ColonyBrain::tick(double time_s, const body::SensorReadings& readings) {
+  killBoards(time_s);
   const controller::TimeNs now_ns = controller::fromSeconds(time_s);
   std::vector<controller::SensorPacket> packets = adapter_.packets(readings, now_ns);
   packets.insert(packets.end(), pending_.begin(), pending_.end());

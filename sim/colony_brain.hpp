@@ -2,7 +2,9 @@
 // Herbert's colony (controller/) driving the simulated body: the stepping loop hands it every
 // new sensor sample and striper line, ticks it on the simulated clock and takes its commands.
 // Board clocks come from the trial's "board_clocks" stream; the scenario's switches (boards,
-// levels, failed wires) are thrown before the first tick.
+// levels, failed wires) are thrown before the first tick. Its injected faults: line noise on
+// wires (drawn from the "fault_wires" stream) and boards that die, switched off at each tick
+// their window covers.
 
 #include <cstdint>
 #include <memory>
@@ -26,7 +28,8 @@ class ColonyBrain {
   /// std::invalid_argument for a switch naming nothing in Herbert's wiring (the scenario loader
   /// has already checked the names).
   ColonyBrain(const scenario::ControllerDef& def, std::mt19937_64 board_clocks,
-              const controller::StriperCalibration& striper);
+              const controller::StriperCalibration& striper, const scenario::FaultsDef& faults = {},
+              std::mt19937_64 fault_wires = {});
 
   /// One striper line, as the striper images it; its can report goes out with the next tick.
   void striperLine(const vision::DisparityLine& line);
@@ -47,10 +50,21 @@ class ColonyBrain {
 
  private:
   void record(const controller::Trace& trace);
+  /// Switches the dying boards off (and back on) as their windows say at `time_s`.
+  void killBoards(double time_s);
+
+  /// A board with faults: dead while any of its windows covers the time.
+  struct DyingBoard {
+    controller::BoardId board{};
+    std::vector<FaultWindow> windows;
+    bool switched_off = false;  ///< by the scenario's boards_off as well
+    bool dead = false;
+  };
 
   std::unique_ptr<controller::Colony> colony_;
   controller::SensorAdapter adapter_;
   std::vector<controller::SensorPacket> pending_;  ///< striper reports waiting for the tick
+  std::vector<DyingBoard> dying_;
   std::vector<std::string> wire_names_;  ///< per drive wire, in trace order
   controller::Trace last_;
   std::vector<InCharge> in_charge_;

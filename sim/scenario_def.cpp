@@ -10,6 +10,7 @@
 #include "controller/compiled_wiring.hpp"
 #include "controller/herbert_wiring.hpp"
 #include "sensors/sensor_names.hpp"
+#include "sim/scenario_faults.hpp"
 #include "sim/yaml_reader.hpp"
 
 // The schema is documented for users in scenarios/README.md and at the top of scenarios/smoke.yaml;
@@ -358,6 +359,7 @@ ScenarioDef loadScenario(const std::string& path) {
     script->fail("a script cannot drive the body with the colony: remove it or set controller kind: script");
   if (auto v = map.optional("unit_seed")) def.unit_seed = v->unsignedInteger();
   if (auto v = map.optional("sensor_faults")) def.sensor_faults = readFaults(*v);
+  if (auto v = map.optional("faults")) def.faults = readFaultsBlock(*v, def.duration_s, def.controller.kind);
   if (auto v = map.optional("sensors")) def.sensor_ranges = readSensorRanges(*v);
   if (auto v = map.optional("experiment")) def.experiment = readExperiment(*v);
   map.finish();

@@ -12,6 +12,7 @@
 
 #include "sensors/sensor_faults.hpp"
 #include "sim/body_interface.hpp"
+#include "sim/fault_def.hpp"
 
 namespace herbert::scenario {
 
@@ -126,6 +127,9 @@ struct ScenarioDef {
   /// different trial seeds still share one robot (default 1, the one Herbert).
   std::uint64_t unit_seed = 1;
   sensors::SensorFaults sensor_faults;    ///< names checked against sensors/sensor_names.hpp
+  /// Injected faults: timed sensor faults, wire noise, dying boards, knocked cans; a knocked
+  /// can's name is checked against the world (checkFaultsAgainstWorld, sim/scenario_faults.hpp).
+  FaultsDef faults;
   SensorRanges sensor_ranges;
   ExperimentDef experiment;
 };

@@ -1,10 +1,13 @@
 #include "sim/trial_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 #include "sensors/workspace_calibration.hpp"
+#include "sim/can_knock.hpp"
+#include "sim/scenario_faults.hpp"
 #include "sim/trial.hpp"
 
 namespace herbert {
@@ -16,18 +19,31 @@ TrialLoop::TrialLoop(const scenario::ScenarioDef& scenario, std::uint64_t seed, 
       placements_(stream(seed, "placements")),
       sim_(world_, robot_, drawStart(scenario.start, placements_), scenario.physics_rate_hz, placements_),
       clock_(sim_.step_s()),
-      sensors_(sensors::sensorSetFor(scenario), sim_, scenario.unit_seed, stream(seed, "sensor_noise")),
+      sensors_(sensors::sensorSetFor(scenario), sim_, scenario.unit_seed, stream(seed, "sensor_noise"),
+               stream(seed, "fault_sensors")),
       stages_(stages) {
+  scenario::checkFaultsAgainstWorld(scenario, world_);
+  const auto& cans = sim_.world().cans();
+  for (const auto& knock : scenario.faults.cans) {
+    const auto can = std::find_if(cans.begin(), cans.end(), [&](const auto& c) { return c.name == knock.can; });
+    knocks_.emplace_back(knock, static_cast<std::size_t>(can - cans.begin()));
+  }
+  std::stable_sort(knocks_.begin(), knocks_.end(), [](const auto& a, const auto& b) { return a.first.at_s < b.first.at_s; });
   sensors_.schedule(clock_);
   const bool colony = scenario.controller.kind == scenario::ControllerKind::Colony;
   if (colony || striper == Striper::Always) striper_ = std::make_unique<sensors::LightStriper>(sim_, robot_);
   if (colony)
-    brain_.emplace(scenario.controller, stream(seed, "board_clocks"), sensors::calibrateWorkspace(sim_, *striper_));
+    brain_.emplace(scenario.controller, stream(seed, "board_clocks"), sensors::calibrateWorkspace(sim_, *striper_),
+                   scenario.faults, stream(seed, "fault_wires"));
 }
 
 std::optional<std::string> TrialLoop::step() {
   const bool controller = stages_ >= Stages::Controller;
   if (controller && !brain_) playScript(scenario_.script, next_script_step_, sim_, commands_);
+  while (next_knock_ < knocks_.size() && knocks_[next_knock_].first.at_s <= sim_.time_s() + 0.5 * sim_.step_s()) {
+    const auto& [knock, can] = knocks_[next_knock_++];
+    knockOver(sim_.world().cans()[can], knock.toward_rad);
+  }
   sim_.step(commands_);
   if (auto bad = sim_.health()) return bad;
   ++steps_;

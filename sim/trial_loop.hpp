@@ -9,6 +9,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "controller/vision/can_report.hpp"
 #include "controller/vision/lovp_chain.hpp"
@@ -74,6 +76,9 @@ class TrialLoop {
   std::optional<vision::CanReport> last_can_;
   body::ActuatorCommands commands_;
   std::size_t next_script_step_ = 0;
+  /// The scenario's knocked cans, in time order, each with its index among the world's cans.
+  std::vector<std::pair<scenario::CanKnock, std::size_t>> knocks_;
+  std::size_t next_knock_ = 0;
   std::int64_t steps_ = 0;
 };
 

@@ -10,7 +10,7 @@ function(herbert_test name label)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-set(HERBERT_TEST_AREAS "sim;world;cli;controller;sensors;striper;render;colony;fuzz;batch;report;regression" CACHE STRING "Which tests/ folders to build")
+set(HERBERT_TEST_AREAS "sim;world;cli;controller;sensors;striper;render;colony;fuzz;batch;report;regression;faults" CACHE STRING "Which tests/ folders to build")
 foreach(area ${HERBERT_TEST_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})

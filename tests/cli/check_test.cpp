@@ -79,6 +79,15 @@ const BrokenFile kBrokenFiles[] = {
     {"scenario_long_duration.yaml", 6},
     {"scenario_far_start.yaml", 5},
     {"scenario_zero_range.yaml", 8},
+    // The faults block (sim/scenario_faults.cpp).
+    {"scenario_fault_unknown_sensor.yaml", 9},
+    {"scenario_fault_probability.yaml", 9},
+    {"scenario_fault_unknown_wire.yaml", 9},
+    {"scenario_fault_unknown_board.yaml", 9},
+    {"scenario_fault_unknown_can.yaml", 9},  // checked against the world once it is loaded
+    {"scenario_fault_until_before_from.yaml", 9},
+    {"scenario_fault_switch_word.yaml", 9},
+    {"scenario_fault_wire_script.yaml", 10},  // the list under wires:
 };
 
 // Names the case in test output, instead of gtest's dump of its bytes.
