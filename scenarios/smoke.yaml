@@ -28,6 +28,18 @@
 #              | out_slightly_down | down_slightly_out
 #         fingers: open | close | hold (both wires) | none (neither wire)
 #       each step sets at least one command; the others keep their latched value.
+#   faults:                         optional, injected faults, each from from_s (0) until until_s
+#     sensors:                        on/off sensors by URDF frame name, or wrist_switch
+#       - {sensor: ir_bottom_03, fault: dead}   IRs: dead | stuck_on | stuck_off | noisy
+#       - {sensor: ir_top_05, fault: noisy, false_positive: 0.1, false_negative: 0.2}
+#       - {sensor: tip_switch_left_front, fault: stuck_closed}   switches: stuck_closed | stuck_open
+#     compass: {offset_deg: 30}       the heading reads this much clockwise of the truth
+#     wires:                          colony wires: packets lost or garbled (probabilities)
+#       - {wire: ir_rings, drop: 0.5, corrupt: 0.1, from_s: 5, until_s: 10}
+#     boards:                         a board dies at from_s and comes back at until_s
+#       - {board: avoid, from_s: 20}
+#     cans:                           a can of the world knocked over onto its side
+#       - {can: can_1, at_s: 3, toward_deg: 90}
 #   experiment:                     optional, for herbert batch and herbert report
 #     trials: 40                      the default batch size
 #     report: {rate: 0.9, trials: 40, source: "report 3.4"}   the report's figure, or

@@ -29,8 +29,9 @@ struct BoardFault {
 /// A can knocked over at `at_s`: tipped about its bottom edge onto its side, falling toward
 /// `toward_rad` (world frame, CCW from +x), and left lying there at rest.
 struct CanKnock {
-  std::string can;  ///< a can of the world (expanded names: `bench_drawn_2`)
-  int line = 0;     ///< where it stands in the scenario, for a name the world lacks
+  std::string can;   ///< a can of the world (expanded names: `bench_drawn_2`)
+  std::string file;  ///< the scenario file as it was named, and the line the can stands on,
+  int line = 0;      ///< for a name the world lacks
   double at_s = 0.0;
   double toward_rad = 0.0;
 };

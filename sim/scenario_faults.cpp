@@ -104,6 +104,7 @@ CanKnock readCanKnock(const yaml::Value& item, double duration_s) {
   yaml::Map map(item);
   CanKnock knock;
   const yaml::Value can = map.required("can");
+  knock.file = can.file();
   knock.line = can.line();
   knock.can = can.string();
   knock.at_s = map.required("at_s").number({0.0, duration_s});
@@ -142,7 +143,7 @@ void checkFaultsAgainstWorld(const ScenarioDef& scenario, const world::WorldDef&
   for (const auto& knock : scenario.faults.cans) {
     const bool known = std::any_of(world.cans.begin(), world.cans.end(), [&](const auto& c) { return c.name == knock.can; });
     if (!known)
-      throw InputError(scenario.file, knock.line, "faults: cans: the world has no can '" + knock.can + "'");
+      throw InputError(knock.file, knock.line, "faults: cans: the world has no can '" + knock.can + "'");
   }
 }
 

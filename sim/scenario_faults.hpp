@@ -14,7 +14,7 @@ namespace herbert::scenario {
 /// 0..duration_s; wire and board faults need the colony. Throws InputError.
 FaultsDef readFaultsBlock(const yaml::Value& value, double duration_s, ControllerKind kind);
 
-/// Throws InputError (the scenario's file and the fault's line) for a knocked can `world` lacks.
+/// Throws InputError (the scenario file and the fault's line) for a knocked can `world` lacks.
 void checkFaultsAgainstWorld(const ScenarioDef& scenario, const world::WorldDef& world);
 
 }  // namespace herbert::scenario

@@ -50,7 +50,9 @@ TEST_P(TrialWithFault, EndsCleanlyWithARecordedOutcome) {
   const std::string outcome = result.at("outcome");
   const std::set<std::string> normal{"success", "failure", "timeout", "physics_error"};
   EXPECT_TRUE(normal.count(outcome)) << outcome;
-  if (*r.must_end_as) EXPECT_EQ(outcome, r.must_end_as) << result.at("reason");
+  if (*r.must_end_as) {
+    EXPECT_EQ(outcome, r.must_end_as) << result.at("reason");
+  }
   EXPECT_FALSE(result.at("reason").get<std::string>().empty());
   EXPECT_GT(result.at("sim_time_s").get<double>(), 0.0);
   EXPECT_TRUE(fs::exists(dir / "out" / "trace.csv"));
@@ -58,8 +60,8 @@ TEST_P(TrialWithFault, EndsCleanlyWithARecordedOutcome) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Kinds, TrialWithFault, ::testing::ValuesIn(kRuns),
-                         [](const ::testing::TestParamInfo<FaultRun>& info) {
-                           std::string name = fs::path(info.param.file).stem().string();
+                         [](const ::testing::TestParamInfo<FaultRun>& param_info) {
+                           std::string name = fs::path(param_info.param.file).stem().string();
                            std::replace(name.begin(), name.end(), '-', '_');
                            return name;
                          });

@@ -51,7 +51,9 @@ TEST(FaultTrial, StuckOnRingIrReadsOnWhateverIsInFront) {
   EXPECT_TRUE(stuck.ir_bottom.sensors[8].detected);
   EXPECT_EQ(stuck.ir_top.sensors[7].status, body::SensorStatus::Dead);
   for (int i = 0; i < body::kBottomRingSize; ++i)
-    if (i != 8) EXPECT_EQ(stuck.ir_bottom.sensors[i].bin, plain.ir_bottom.sensors[i].bin) << i;
+    if (i != 8) {
+      EXPECT_EQ(stuck.ir_bottom.sensors[i].bin, plain.ir_bottom.sensors[i].bin) << i;
+    }
 }
 
 // The hand is parked in the air at the start: no tip touches anything until a switch sticks.
@@ -102,7 +104,9 @@ TEST(FaultTrial, AllDroppedWireDeliversNothing) {
     int& arrived = def == &plain ? arrived_plain : arrived_lossy;
     stepTo(loop, 2.0, [&] {
       arrived += colony.arrived(rings).has_value();
-      if (def == &lossy) EXPECT_FALSE(colony.read(rings).has_value());
+      if (def == &lossy) {
+        EXPECT_FALSE(colony.read(rings).has_value());
+      }
     });
   }
   EXPECT_GE(arrived_plain, 19);  // the rings are scanned at 20 Hz
@@ -118,18 +122,21 @@ bool boardSent(const controller::Colony& colony, const std::string& board) {
   return false;
 }
 
-// The park board sends from the start (the arm is parked and HOME and its fellows hold it); it
-// dies at 1.5 s and comes back at 3 s: between, none of its modules sends anything.
+// The local board's EGYPT (3.4) reads nothing and sends on every run of its board, so the board
+// sends from the start; it dies at 1.5 s and comes back at 3 s: between, none of its modules
+// sends anything, and after, it sends again.
 TEST(FaultTrial, DeadBoardsModulesSendNothingFromItsDeath) {
-  const auto def = office("board.yaml", "faults:\n  boards:\n    - {board: BOARD, from_s: 1.5, until_s: 3}\n");
+  const auto def = office("board.yaml", "faults:\n  boards:\n    - {board: local, from_s: 1.5, until_s: 3}\n");
   TrialLoop loop(def, 1);
   const controller::Colony& colony = loop.brain()->colony();
   int before = 0, during = 0, after = 0;
   stepTo(loop, 4.5, [&] {
     const double t = loop.sim().time_s();
-    const bool sent = boardSent(colony, "BOARD");
+    const bool sent = boardSent(colony, "local");
     (t < 1.5 ? before : t < 3.0 ? during : after) += sent;
-    if (t >= 1.5 && t < 3.0) EXPECT_FALSE(colony.boardRunning(colony.board("BOARD"))) << t;
+    if (t >= 1.5 && t < 3.0) {
+      EXPECT_FALSE(colony.boardRunning(colony.board("local"))) << t;
+    }
   });
   EXPECT_GT(before, 0);
   EXPECT_EQ(during, 0);
@@ -160,7 +167,7 @@ TEST(FaultTrial, KnockingACanTheWorldLacksIsBadInput) {
     TrialLoop loop(def, 1);
     FAIL() << "an unknown can was accepted";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 9);
+    EXPECT_EQ(e.line(), 8);  // the header is 5 lines, then faults:, cans:, the item
     EXPECT_NE(std::string(e.what()).find("no_such_can"), std::string::npos);
   }
 }

@@ -76,8 +76,9 @@ TEST_F(NoisyWire, ActsOnlyInItsWindow) {
 }
 
 TEST_F(NoisyWire, ModulePortsCarryNoiseToo) {
-  // A module's output: every packet on it is dropped, so nothing ever arrives on it.
-  const WireId out = colony_.wire("WANDER.rotate");
+  // EGYPT (local board, 3.4) reads nothing and sends on every run of its board; every packet
+  // on its port dropped, nothing ever arrives there.
+  const WireId out = colony_.wire("EGYPT.arm");
   colony_.addWireNoise(out, {.drop = 1.0});
   for (int k = 0; k < 100; ++k) {
     send(k);
@@ -96,9 +97,12 @@ TEST(RandomValue, EveryTypeGivesAValueOfThatType) {
         const int word = static_cast<int>(*drive);
         EXPECT_TRUE(word >= -1 && word <= 1);
       }
-      if (const auto* arm = std::get_if<body::ArmDirection>(&v))
+      if (const auto* arm = std::get_if<body::ArmDirection>(&v)) {
         EXPECT_LE(static_cast<int>(*arm), body::kArmDirectionCount);
-      if (const auto* rings = std::get_if<IrRings>(&v)) EXPECT_LT(rings->top, 1u << body::kTopRingSize);
+      }
+      if (const auto* rings = std::get_if<IrRings>(&v)) {
+        EXPECT_LT(rings->top, 1u << body::kTopRingSize);
+      }
       if (const auto* length = std::get_if<Length>(&v)) {
         EXPECT_GE(length->m, 0.0);
         EXPECT_LT(length->m, kGarbledLengthMax_m);
