@@ -34,6 +34,7 @@ const std::map<std::string, Outcome> kSeeds = {
     {"urdf/urdf_limits_reversed.urdf", Outcome::Rejected},
     {"world/lab.yaml", Outcome::Loaded},
     {"world/office.yaml", Outcome::Loaded},
+    {"scenario/faults-example.yaml", Outcome::Loaded},
     {"scenario/office-scripted.yaml", Outcome::Loaded},
     {"scenario/office.yaml", Outcome::Loaded},
     {"scenario/random-start.yaml", Outcome::Loaded},
