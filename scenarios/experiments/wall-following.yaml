@@ -22,3 +22,6 @@ controller:
 experiment:
   trials: 5
   report: {rate: 1.0, trials: 5, source: "report 5.4, figure 5-15: 5 runs, no box hit"}
+  # Figure 5-15's runs are "near-identical"; the report gives no number. Chosen: every two
+  # successful runs' base paths within 0.3 m (about a foot, the top ring's reach) of each other.
+  path_spread_m: 0.3

@@ -52,7 +52,9 @@ TEST(BenchPeer, ReportsBothEnginesAndTheirRatioAsJson) {
   const auto& rays = json["start_rays"];
   EXPECT_EQ(rays["rays"].get<int>(), kRingIrs);
   EXPECT_GE(rays["both_hit"].get<int>(), 1);
-  EXPECT_EQ(rays["one_hit"].get<int>(), 0);
+  // Only MuJoCo sees the parked hand in front of the top ring's two front sensors (report 5.1;
+  // the simulator's rays pass through the robot, tests/cli/mujoco_scene_test.cpp).
+  EXPECT_EQ(rays["one_hit"].get<int>(), 2);
   EXPECT_LT(rays["max_difference_m"].get<double>(), 0.001);
 }
 

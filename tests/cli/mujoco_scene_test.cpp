@@ -11,6 +11,7 @@
 #include "peer/mujoco_scene.hpp"
 #include "peer/ring_rays.hpp"
 #include "peer/scene_of_trial.hpp"
+#include "sensors/sensor_faults.hpp"
 #include "sim/input_error.hpp"
 #include "sim/scenario_def.hpp"
 #include "sim/trial_loop.hpp"
@@ -92,6 +93,10 @@ TEST_F(MujocoSceneTest, RangefindersReadTheWallsDistances) {
   EXPECT_EQ(scene.warnings(), "");
 }
 
+/// The parked hand's back lies this near the top ring's front sensors (measured 0.040 m; chosen
+/// bound: well inside the ring IR's reach and nearer than any wall of the scene).
+constexpr double kHandWithin_m = 0.1;
+
 TEST_F(MujocoSceneTest, RangefindersReadWhatBulletsRaysRead) {
   const MujocoScene scene(def_);
   const peer::RingRays rays(loop_.sensors());
@@ -103,6 +108,13 @@ TEST_F(MujocoSceneTest, RangefindersReadWhatBulletsRaysRead) {
     SCOPED_TRACE(scene.rangefinderName(i));
     EXPECT_EQ(rays.mounts()[i].name, scene.rangefinderName(i));
     const double mujoco_m = scene.range_m(i);
+    // The front two top sensors look into the parked hand (report 5.1: "blocked by the hand",
+    // sensors::realHerbertFaults). MuJoCo's rangefinders see every body but their own; the
+    // simulator's IR rays pass through the robot, whose blocked sensors are a stated fault.
+    if (sensors::realHerbertFaults().blocked.contains(scene.rangefinderName(i))) {
+      EXPECT_TRUE(mujoco_m > 0.0 && mujoco_m < kHandWithin_m) << mujoco_m;
+      continue;
+    }
     // Both engines find the same first world surface within the IR's reach (double-precision
     // Bullet rays are within 0.6 mm of exact, shared/bullet-notes.md).
     if (bullet_m[i] < 0.0) {
