@@ -198,8 +198,11 @@ class Checker {
     const TiXmlElement* in = e.FirstChildElement("inertia");
     if (!in) fail(e, "<inertial> needs an <inertia>");
     auto get = [&](const char* n) { return numbers(*in, n, 1, nullptr)[0]; };
+    // Read before filling: a bad value throws, and a throw inside Eigen's comma initializer
+    // leaves it unfinished (its destructor asserts; found by fuzz_urdf).
+    const double ixx = get("ixx"), ixy = get("ixy"), ixz = get("ixz"), iyy = get("iyy"), iyz = get("iyz"), izz = get("izz");
     Eigen::Matrix3d I;
-    I << get("ixx"), get("ixy"), get("ixz"), get("ixy"), get("iyy"), get("iyz"), get("ixz"), get("iyz"), get("izz");
+    I << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
     const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
     if (p.minCoeff() <= 0.0) fail(*in, "inertia must be positive definite (principal moments > 0 kg m^2)");
     // A rigid body's principal moments obey the triangle inequality: each at most the sum of the others.

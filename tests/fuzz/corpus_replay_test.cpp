@@ -53,6 +53,9 @@ struct Regression {
   const char* why;
 };
 const std::vector<Regression> kRegressions = {
+    {"urdf/inertia-missing-attribute.urdf", Outcome::Rejected,
+     "<inertia> without ixz (the fuzzer merged it into another attribute's name): the error was thrown inside "
+     "Eigen's comma initializer, whose destructor then asserted"},
 };
 
 TEST(FuzzCorpus, EverySeedEndsAsStated) {
