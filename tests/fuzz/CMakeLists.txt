@@ -15,6 +15,10 @@ target_link_libraries(fuzz_corpus_tests PRIVATE herbert_fuzz_inputs)
 # each, 4 targets, about 40 s on 2 cores). Override for a longer hunt.
 set(HERBERT_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under ctest -L fuzz")
 set(HERBERT_FUZZ_RUNS 200000 CACHE STRING "Inputs each fuzz target tries at most under ctest -L fuzz")
+# libFuzzer's random seed (chosen: 1). Fixed, so that the suite's fuzz runs try inputs in the same
+# order on every machine (how many they reach in the time still depends on its speed); set 0 for
+# a hunt seeded from the clock.
+set(HERBERT_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed for ctest -L fuzz (0: from the clock)")
 
 if(HERBERT_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   foreach(target urdf world scenario mesh)
@@ -36,7 +40,7 @@ if(HERBERT_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
       list(APPEND corpora ${PROJECT_SOURCE_DIR}/tests/data/fuzz/regressions/${target})
     endif()
     add_test(NAME fuzz_${target}
-             COMMAND fuzz_${target} -max_total_time=${HERBERT_FUZZ_SECONDS} -runs=${HERBERT_FUZZ_RUNS}
+             COMMAND fuzz_${target} -seed=${HERBERT_FUZZ_SEED} -max_total_time=${HERBERT_FUZZ_SECONDS} -runs=${HERBERT_FUZZ_RUNS}
                      -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix=${artifacts}
                      ${corpora})
     set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz TIMEOUT 300)
