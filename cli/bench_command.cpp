@@ -11,6 +11,7 @@
 
 #include "cli/bench_stages.hpp"
 #include "cli/bench_throughput.hpp"
+#include "cli/bench_inputs.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/seed_option.hpp"
 #include "cli/scenario_input.hpp"
@@ -138,23 +139,10 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& options) {
 
 int benchScenario(const BenchOptions& options) {
   if (options.throughput) return benchThroughput(options);
-  scenario::ScenarioDef def;
-  std::unique_ptr<AtomicFile> json_file;
-  try {
-    def = loadScenarioAndItsFiles(options.scenario_file);
-  } catch (const InputError& e) {
-    std::cerr << e.what() << '\n';
-    return kExitBadInput;
-  }
-  // Opened first, so a path that cannot be written is reported before minutes of measuring.
-  if (!options.json_file.empty() && options.json_file != "-") {
-    try {
-      json_file = std::make_unique<AtomicFile>(options.json_file);
-    } catch (const std::runtime_error& e) {
-      std::cerr << options.json_file << ": cannot be written: " << e.what() << '\n';
-      return kExitBadInput;
-    }
-  }
+  auto inputs = openBenchInputs(options.scenario_file, options.json_file);
+  if (!inputs) return kExitBadInput;
+  const scenario::ScenarioDef& def = inputs->def;
+  std::unique_ptr<AtomicFile>& json_file = inputs->json_file;
 
   Bench bench;
   bench.scenario = def.name;

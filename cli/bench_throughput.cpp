@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "cli/bench_inputs.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/scenario_input.hpp"
 #include "sim/atomic_file.hpp"
@@ -146,22 +147,10 @@ std::string table(const Throughput& t) {
 }  // namespace
 
 int benchThroughput(const BenchOptions& options) {
-  scenario::ScenarioDef def;
-  std::unique_ptr<AtomicFile> json_file;
-  try {
-    def = loadScenarioAndItsFiles(options.scenario_file);
-  } catch (const InputError& e) {
-    std::cerr << e.what() << '\n';
-    return kExitBadInput;
-  }
-  if (!options.json_file.empty() && options.json_file != "-") {
-    try {
-      json_file = std::make_unique<AtomicFile>(options.json_file);
-    } catch (const std::runtime_error& e) {
-      std::cerr << options.json_file << ": cannot be written: " << e.what() << '\n';
-      return kExitBadInput;
-    }
-  }
+  auto inputs = openBenchInputs(options.scenario_file, options.json_file);
+  if (!inputs) return kExitBadInput;
+  const scenario::ScenarioDef& def = inputs->def;
+  std::unique_ptr<AtomicFile>& json_file = inputs->json_file;
   Throughput t;
   t.scenario = def.name;
   t.trials = options.trials.value_or(kThroughputTrials);

@@ -1,0 +1,25 @@
+#include "cli/bench_inputs.hpp"
+
+#include <iostream>
+#include <stdexcept>
+
+#include "cli/scenario_input.hpp"
+
+namespace herbert::cli {
+
+std::optional<BenchInputs> openBenchInputs(const std::string& scenario_file, const std::string& json_file) {
+  auto def = loadScenarioOrSayWhy(scenario_file);
+  if (!def) return std::nullopt;
+  BenchInputs inputs{std::move(*def), nullptr};
+  if (!json_file.empty() && json_file != "-") {
+    try {
+      inputs.json_file = std::make_unique<AtomicFile>(json_file);
+    } catch (const std::runtime_error& e) {
+      std::cerr << json_file << ": cannot be written: " << e.what() << '\n';
+      return std::nullopt;
+    }
+  }
+  return inputs;
+}
+
+}  // namespace herbert::cli
