@@ -59,16 +59,9 @@ test::SweepResult canBeyondEdge(double beyond_edge_m) {
   return canAt(beyond_edge_m, probe.sim->fingertipCentre().y());
 }
 
-// DISABLED: an open defect of issue 4 (the striper and LOVP chain), kept as its acceptance test.
-// Since the folded park (controller/arm_space.hpp kHome) this fails at `seen`. The can at
-// the workspace's centre, 21 degrees right of the camera's heading and 0.58 m from it, is one of
-// the striper coverage test's near-right misses: its top and left side are found but its right
-// side runs into the bench top's returns (herbert striper-image on scenarios/experiments/swivel.yaml
-// at 2.3 s shows it). The old park's arm, then in the right of the view, hid or shadowed that
-// stretch of bench top and the can was found. A can on a post of bench height is not found there
-// either, nor is one anywhere in the arm's plane from 0.45 to 0.64 m beyond the edge (measured).
-// The fix belongs to the LOVPs (or the striper's placement), not to the tables.
-TEST(WorkspaceCalibration, DISABLED_ACanInTheWorkspaceNeedsNoAligningOrApproaching) {
+// The can at the workspace's centre, 21 degrees right of the camera's heading and 0.58 m from it,
+// on a dark bench top (which returns no stripe there, 4.2) is found where the arm reaches it.
+TEST(WorkspaceCalibration, ACanInTheWorkspaceNeedsNoAligningOrApproaching) {
   const controller::StriperCalibration c = controller::herbertStriperCalibration();
   // The workspace's centre is 20" out from the edge (3.5, figure 3-11).
   const test::SweepResult centre = canBeyondEdge(arm::kWorkspaceCentreBeyondEdge_m);

@@ -18,7 +18,7 @@ using vision::kNoReturn;
 using vision::kScanLines;
 constexpr double kDeg = std::numbers::pi / 180;
 /// Placements of the coverage grid's 35 at which the can must be reported (see the test).
-constexpr int kMinReported = 31;
+constexpr int kMinReported = 33;
 
 /// Scene instance index of a part or can by name.
 int instanceOf(const sensors::LightStriper& striper, const std::string& name) {
@@ -56,16 +56,16 @@ int readingsOf(const sensors::StriperSweep& sweep, int instance) {
 // grows with the can's, and lies within 0.1 m of its near foot's (chosen: the bottom line's sheet
 // meets the can up to a deflection, 1.9 degrees, above its foot). Deterministic: no odds.
 //
-// The issue asks for 95% (34 of 35); the simulator reaches 31 (89%), asserted here so that it
-// cannot slip. With the arm parked folded above the front edge (kHome; the old park, 0.13 m out
-// and 0.66 m up, put the elbow in the right of the view and found 23) the misses (the log prints
-// every placement) are the LOVPs':
-// - at 0.5 m right of the heading (3, 8.7 to 26 degrees): the can's right side touches the bench
-//   top's own returns, so the LOVPs, which part objects only where they are not 4-connected (4.2),
-//   find no right side (the camera's 20-degree look down leans verticals right of centre against
-//   the scan lines, undoing the tipped lines' isolation band of figure 4-7);
-// - 1.8 m dead ahead (1): the can is 1.8 deflections tall and its second stripe, cut at the
-//   limbs by the bench top, is narrower than the 6 px the LOVPs keep.
+// The issue asks for 95% (34 of 35); the simulator reaches 33 (94%), asserted here so that it
+// cannot slip. (31 while the benches' dark wood returned 0.20 of the red: the whole top then
+// returned a stripe and the can's right side ran into it.) The two misses (the log prints every
+// placement) are the LOVPs':
+// - 0.5 m, 17.5 degrees right: the can stands one line above the near part of the bench top,
+//   whose returns at 0.15 to 0.35 m are bright; below its top line the right side runs into them
+//   (11 px to the right in one line), so the sides end 4 lines apart, more than
+//   kCoterminationRows;
+// - 1.8 m dead ahead: the can is 1.8 deflections tall and its second stripe, cut at the limbs
+//   by the bench top, is narrower than the 6 px the LOVPs keep.
 TEST(StriperCanFinding, CanOnBenchIsReportedAcrossTheCoverage) {
   constexpr double kCanRadius = 0.033;
   const double ranges[] = {0.5, 0.825, 1.15, 1.475, 1.8};
