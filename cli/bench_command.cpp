@@ -11,7 +11,7 @@
 
 #include "cli/bench_stages.hpp"
 #include "cli/bench_throughput.hpp"
-#include "cli/bench_inputs.hpp"
+#include "cli/bench_io.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/seed_option.hpp"
 #include "cli/scenario_input.hpp"
@@ -142,7 +142,6 @@ int benchScenario(const BenchOptions& options) {
   auto inputs = openBenchInputs(options.scenario_file, options.json_file);
   if (!inputs) return kExitBadInput;
   const scenario::ScenarioDef& def = inputs->def;
-  std::unique_ptr<AtomicFile>& json_file = inputs->json_file;
 
   Bench bench;
   bench.scenario = def.name;
@@ -167,12 +166,7 @@ int benchScenario(const BenchOptions& options) {
   bench.peak_memory_mib = peakMemoryMiB();
 
   const std::string json = toJson(bench).dump(2);
-  (options.json_file == "-" ? std::cerr : std::cout) << table(bench);
-  if (options.json_file == "-") std::cout << json << '\n';
-  if (json_file) {
-    json_file->stream() << json << '\n';
-    json_file->commit();
-  }
+  writeBenchResults(*inputs, options.json_file, table(bench), json);
   return kExitRan;
 }
 

@@ -13,7 +13,7 @@
 
 #include "cli/bench_peer_runs.hpp"
 #include "cli/bench_stages.hpp"
-#include "cli/bench_inputs.hpp"
+#include "cli/bench_io.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/scenario_input.hpp"
 #include "cli/seed_option.hpp"
@@ -173,7 +173,6 @@ int benchPeer(const BenchPeerOptions& options) {
   auto inputs = openBenchInputs(options.scenario_file, options.json_file);
   if (!inputs) return kExitBadInput;
   const scenario::ScenarioDef& def = inputs->def;
-  std::unique_ptr<AtomicFile>& json_file = inputs->json_file;
 
   PeerBench bench;
   bench.scenario = def.name;
@@ -199,12 +198,7 @@ int benchPeer(const BenchPeerOptions& options) {
   }
 
   const std::string json = toJson(bench).dump(2);
-  (options.json_file == "-" ? std::cerr : std::cout) << table(bench);
-  if (options.json_file == "-") std::cout << json << '\n';
-  if (json_file) {
-    json_file->stream() << json << '\n';
-    json_file->commit();
-  }
+  writeBenchResults(*inputs, options.json_file, table(bench), json);
   return kExitRan;
 }
 

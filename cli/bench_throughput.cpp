@@ -18,10 +18,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "cli/bench_inputs.hpp"
+#include "cli/bench_io.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/scenario_input.hpp"
 #include "sim/atomic_file.hpp"
+#include "sim/temp_dir.hpp"
 #include "sim/input_error.hpp"
 
 extern char** environ;
@@ -37,27 +38,9 @@ constexpr std::array<int, 2> kJobs = {1, 2};
 
 struct BatchRun {
   double wall_s = 0.0;
-  std::string summary;  ///< the batch's last line: its rate and interval
+  std::string summary;  ///< the batch's last line, its rate and interval, less the database it names (a temporary one)
 };
 
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "herbert-throughput-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot make a temporary directory " + pattern);
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
 
 std::string lastLine(const fs::path& file) {
   std::ifstream in(file);
@@ -92,6 +75,7 @@ BatchRun runBatch(const std::string& scenario_file, std::int64_t trials, int job
   BatchRun run;
   run.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
   run.summary = lastLine(log);
+  run.summary = run.summary.substr(0, run.summary.find(" -> "));
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   if (code != kExitRan && code != kExitBelowMinSuccess)
     throw std::runtime_error("herbert batch --jobs " + std::to_string(jobs) + " exited " + std::to_string(code) + ": " +
@@ -150,13 +134,12 @@ int benchThroughput(const BenchOptions& options) {
   auto inputs = openBenchInputs(options.scenario_file, options.json_file);
   if (!inputs) return kExitBadInput;
   const scenario::ScenarioDef& def = inputs->def;
-  std::unique_ptr<AtomicFile>& json_file = inputs->json_file;
   Throughput t;
   t.scenario = def.name;
   t.trials = options.trials.value_or(kThroughputTrials);
   t.repeats = options.repeats.value_or(1);
   t.cpus_online = sysconf(_SC_NPROCESSORS_ONLN);
-  const TempDir dir;
+  const TempDir dir("herbert-throughput");
   for (int round = 0; round < t.repeats; ++round)
     for (std::size_t j = 0; j < kJobs.size(); ++j) {
       const std::string name = "jobs" + std::to_string(kJobs[j]) + "-" + std::to_string(round);
@@ -166,12 +149,7 @@ int benchThroughput(const BenchOptions& options) {
       t.summary[j] = run.summary;
     }
   const std::string json = toJson(t).dump(2);
-  (options.json_file == "-" ? std::cerr : std::cout) << table(t);
-  if (options.json_file == "-") std::cout << json << '\n';
-  if (json_file) {
-    json_file->stream() << json << '\n';
-    json_file->commit();
-  }
+  writeBenchResults(*inputs, options.json_file, table(t), json);
   return kExitRan;
 }
 

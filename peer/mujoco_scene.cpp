@@ -16,6 +16,7 @@
 
 #include "sim/collision_groups.hpp"
 #include "sim/input_error.hpp"
+#include "sim/temp_dir.hpp"
 #include "sim/world_build.hpp"
 
 namespace herbert::peer {
@@ -35,24 +36,6 @@ constexpr const char* kTorsionalAndRolling = " 0.005 0.0001";
 constexpr const char* kBaseJoints[3] = {"planar_x", "planar_y", "planar_yaw"};
 
 /// A directory for the MJCF files MuJoCo 2.2 reads and writes, gone with everything in it after.
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "herbert-mujoco-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot make a temporary directory " + pattern);
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string operator/(const char* name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
 
 std::string numbers(std::initializer_list<double> values) {
   std::ostringstream out;
@@ -252,7 +235,7 @@ std::string mujocoSceneXml(const PeerSceneDef& def) {
   char error[1000] = "";
   mjModel* urdf = mj_loadXML(def.robot.file.c_str(), nullptr, error, sizeof error);
   if (!urdf) throw InputError(def.robot.file, 0, std::string("MuJoCo's URDF compiler refused it: ") + error);
-  const TempDir dir;
+  const TempDir dir("herbert-mujoco");
   const std::string saved = dir / "robot.xml";
   const int written = mj_saveLastXML(saved.c_str(), urdf, error, sizeof error);
   mj_deleteModel(urdf);
@@ -283,7 +266,7 @@ MujocoScene::MujocoScene(const PeerSceneDef& def) {
   mju_user_warning = printWarning;  // not MuJoCo's default: a MUJOCO_LOG.TXT in the working directory
   const std::string xml = mujocoSceneXml(def);
   {
-    const TempDir dir;
+    const TempDir dir("herbert-mujoco");
     const std::string file = dir / "scene.xml";
     std::ofstream(file) << xml;
     char error[1000] = "";

@@ -1,4 +1,4 @@
-#include "cli/bench_inputs.hpp"
+#include "cli/bench_io.hpp"
 
 #include <iostream>
 #include <stdexcept>
@@ -20,6 +20,17 @@ std::optional<BenchInputs> openBenchInputs(const std::string& scenario_file, con
     }
   }
   return inputs;
+}
+
+void writeBenchResults(BenchInputs& inputs, const std::string& json_option, const std::string& table,
+                       const std::string& json) {
+  const bool json_to_stdout = json_option == "-";
+  (json_to_stdout ? std::cerr : std::cout) << table;
+  if (json_to_stdout) std::cout << json << '\n';
+  if (inputs.json_file) {
+    inputs.json_file->stream() << json << '\n';
+    inputs.json_file->commit();
+  }
 }
 
 }  // namespace herbert::cli
