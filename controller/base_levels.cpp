@@ -1,5 +1,6 @@
 #include "controller/base_levels.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -240,17 +241,33 @@ ModuleDef point() {
 
 }  // namespace
 
+namespace {
+/// The scan line that sees the arm's plane on the can's deflection at the can's disparity: the
+/// line through where the posts at the workspace's near and far boundaries show on that
+/// deflection, followed to the can's disparity (scan line and disparity both go nearly as one
+/// over the depth); the middle deflection's line where the deflection does not see both.
+int workspaceLine(const CanSighting& can, const StriperCalibration& calibration) {
+  if (can.y >= vision::kDeflections) return calibration.workspace_x;
+  const PostSighting& n = calibration.rows[can.y].near_post;
+  const PostSighting& f = calibration.rows[can.y].far_post;
+  if (n.x < 0 || f.x < 0 || n.disparity == f.disparity) return calibration.workspace_x;
+  const double along = static_cast<double>(can.disparity - f.disparity) / (n.disparity - f.disparity);
+  return static_cast<int>(std::lround(f.x + along * (n.x - f.x)));
+}
+}  // namespace
+
 std::optional<RotationWires> alignTable(const CanSighting& can, const StriperCalibration& calibration) {
   if (!can.seen) return std::nullopt;
-  if (can.x < calibration.workspace_x - kAlignDeadZone) return kTurnLeft;
-  if (can.x > calibration.workspace_x + kAlignDeadZone) return kTurnRight;
+  const int slice = workspaceLine(can, calibration);
+  if (can.x < slice - kAlignDeadZone) return kTurnLeft;
+  if (can.x > slice + kAlignDeadZone) return kTurnRight;
   return std::nullopt;
 }
 
 std::optional<BaseDrive> approachTable(const CanSighting& can, const StriperCalibration& calibration) {
-  if (!can.seen || std::abs(can.x - calibration.workspace_x) > kApproachZone || can.y >= vision::kDeflections)
+  if (!can.seen || can.y >= vision::kDeflections || std::abs(can.x - workspaceLine(can, calibration)) > kApproachZone)
     return std::nullopt;
-  const ApproachRow& row = calibration.approach[can.y];
+  const WorkspaceRow& row = calibration.rows[can.y];
   if (can.disparity < row.far) return BaseDrive::Increase;
   if (can.disparity > row.near) return BaseDrive::Decrease;
   return std::nullopt;

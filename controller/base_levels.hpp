@@ -23,11 +23,16 @@
 namespace herbert::controller::base {
 
 /// ALIGN's space table (4.3, figure 4-14): a can left of the workspace's slice of the image
-/// turns the robot left, right of it right; inside the slice, or no can, nothing.
+/// turns the robot left, right of it right; inside the slice, or no can, nothing. The slice is
+/// kAlignDeadZone lines either side of the scan line that sees the arm's plane on the can's
+/// deflection at the can's disparity: the camera sits beside the arm, so that plane runs
+/// slanted through the image (on one deflection, 50 lines apart at the workspace's near and far
+/// boundaries), and the line is followed between the two posts of the calibration
+/// (StriperCalibration::rows). A deflection that does not see both posts uses workspace_x.
 std::optional<RotationWires> alignTable(const CanSighting& can, const StriperCalibration& calibration);
 
 /// APPROACH's space table (4.3): only for a can within kApproachZone lines of the workspace, its
-/// raw disparity against its row's window (StriperCalibration::approach): below the far boundary's
+/// raw disparity against its row's window (StriperCalibration::rows): below the far boundary's
 /// disparity (farther than the workspace) advance, Increase; above the near one's (nearer) retreat,
 /// Decrease; in between, nothing. The report prints the rule as "if zA(s) < nearA then advance; if
 /// zA(s) > farA then retreat", which, with z a depth, would drive the robot into near cans; the

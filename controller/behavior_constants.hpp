@@ -108,9 +108,8 @@ inline constexpr double kFingersClosed_m = 0.080;
 /// ALIGN ignores "a small vertical slice centered on the arm's workspace": chosen +/-8 lines.
 inline constexpr int kAlignDeadZone = 8;
 /// APPROACH "only responds to cans in a small area around the workspace": chosen +/-32 lines
-/// (about 9 degrees). The striper's camera sits 0.21 m left of the arm's plane, so a can in that
-/// plane 10 cm beyond the workspace shows 27 lines left of the workspace's scan line; a narrower
-/// zone would leave APPROACH blind to every can that ALIGN has not yet pushed to the right.
+/// (about 9 degrees) of the line that sees the arm's plane at the can's depth (ALIGN's slice
+/// centre), so that APPROACH waits until ALIGN has roughly aimed the robot.
 inline constexpr int kApproachZone = 32;
 // Where the workspace lies in the image (ALIGN's slice, APPROACH's windows) is measured on the
 // robot's own striper: controller/striper_calibration.hpp.

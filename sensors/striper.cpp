@@ -125,26 +125,49 @@ const StriperScene& LightStriper::scene() const { return views_->scene; }
 render::Frame LightStriper::cameraView(const Simulation& sim) {
   Views& v = *views_;
   v.context.makeCurrent();
-  render::Camera camera = v.camera;
-  camera.pose = sim.body().linkFrame("striper_camera") * Eigen::AngleAxisd(def_.scan_tilt_rad, Eigen::Vector3d::UnitX());
-  return v.renderer.render(v.scene.update(sim), camera, render::Passes{true, false, false});
+  return v.renderer.render(v.scene.update(sim), cameraNow(sim), render::Passes{true, false, false});
 }
 
 double LightStriper::declination(int row) const {
   return def_.top_declination_rad + def_.sweep_span_rad * row / (vision::kDeflections - 1);
 }
 
-std::optional<Eigen::Vector3d> LightStriper::triangulate(const Simulation& sim, int row, int x, int disparity) const {
-  if (disparity < 0 || disparity >= vision::kNoReturn) return std::nullopt;
+render::Camera LightStriper::cameraNow(const Simulation& sim) const {
   render::Camera camera = views_->camera;
   camera.pose = sim.body().linkFrame("striper_camera") * Eigen::AngleAxisd(def_.scan_tilt_rad, Eigen::Vector3d::UnitX());
-  const Eigen::Isometry3d laser = sim.body().linkFrame("laser_emitter");
+  return camera;
+}
+
+Eigen::Vector3d LightStriper::sheetNormal(const Eigen::Isometry3d& laser, int row) const {
   const double a = declination(row);
-  const Eigen::Vector3d normal = laser.linear() * Eigen::Vector3d(std::sin(a), 0, std::cos(a));
+  return laser.linear() * Eigen::Vector3d(std::sin(a), 0, std::cos(a));
+}
+
+std::optional<Eigen::Vector3d> LightStriper::triangulate(const Simulation& sim, int row, int x, int disparity) const {
+  if (disparity < 0 || disparity >= vision::kNoReturn) return std::nullopt;
+  const render::Camera camera = cameraNow(sim);
+  const Eigen::Isometry3d laser = sim.body().linkFrame("laser_emitter");
+  const Eigen::Vector3d normal = sheetNormal(laser, row);
   const Eigen::Vector3d ray = camera.rayDirection(x + 0.5, disparity + 0.5), eye = camera.pose.translation();
   const double along = normal.dot(ray);
   if (std::abs(along) < 1e-9) return std::nullopt;
   return eye + ray * (normal.dot(laser.translation() - eye) / along);
+}
+
+std::optional<Eigen::Vector3d> LightStriper::sheetOnVertical(const Simulation& sim, int row,
+                                                             const Eigen::Vector2d& xy) const {
+  const Eigen::Isometry3d laser = sim.body().linkFrame("laser_emitter");
+  const Eigen::Vector3d normal = sheetNormal(laser, row), foot(xy.x(), xy.y(), 0);
+  if (std::abs(normal.z()) < 1e-9) return std::nullopt;
+  return foot + Eigen::Vector3d::UnitZ() * (normal.dot(laser.translation() - foot) / normal.z());
+}
+
+std::optional<std::pair<int, int>> LightStriper::pixelOf(const Simulation& sim, const Eigen::Vector3d& p) const {
+  const std::optional<Eigen::Vector3d> pixel = cameraNow(sim).project(p);
+  if (!pixel) return std::nullopt;
+  const int x = static_cast<int>(std::floor(pixel->x())), d = static_cast<int>(std::floor(pixel->y()));
+  if (x < 0 || x >= vision::kScanLines || d < 0 || d >= vision::kNoReturn) return std::nullopt;
+  return std::pair{x, d};
 }
 
 double LightStriper::nextDeflectionTime() const {

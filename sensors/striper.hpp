@@ -27,6 +27,7 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <utility>
 
 #include "controller/vision/disparity_line.hpp"
 #include "sensors/striper_scene.hpp"
@@ -116,6 +117,12 @@ class LightStriper {
   /// ray of pixel `disparity` on scan line `x` met with deflection `row`'s sheet. Nothing for
   /// no return or a ray parallel to the sheet.
   std::optional<Eigen::Vector3d> triangulate(const Simulation& sim, int row, int x, int disparity) const;
+  /// Where deflection `row`'s sheet, from the laser as it is now, meets the vertical line through
+  /// world point (x, y): the inverse of triangulate for a post. Nothing for a sheet parallel to it.
+  std::optional<Eigen::Vector3d> sheetOnVertical(const Simulation& sim, int row, const Eigen::Vector2d& xy) const;
+  /// The pixel (scan line, disparity) at which the camera as it is now sees world point `p`;
+  /// nothing outside the image or behind the camera.
+  std::optional<std::pair<int, int>> pixelOf(const Simulation& sim, const Eigen::Vector3d& p) const;
 
   const StriperScene& scene() const;
   /// A shaded colour picture from the striper's camera as the simulation is now (the scene's
@@ -127,6 +134,9 @@ class LightStriper {
  private:
   struct Views;
   void renderViews(const Simulation& sim);
+  render::Camera cameraNow(const Simulation& sim) const;
+  /// The unit normal of deflection `row`'s sheet in the world, as the laser is now.
+  Eigen::Vector3d sheetNormal(const Eigen::Isometry3d& laser, int row) const;
   bool viewsStale() const;
 
   StriperDef def_;

@@ -3,8 +3,7 @@
 // of ALIGN and APPROACH were "calibrated by placing a vertical post" in the workspace). The
 // post here is geometric: the vertical line in the arm's plane at the workspace's centre, near
 // and far boundaries (sim/arm_kinematics.hpp); each deflection's sheet meets it at one point,
-// and the pixel whose triangulated point (LightStriper::triangulate) lies there gives the scan
-// line and the disparities.
+// and the pixel at which the camera sees that point gives the scan line and the disparity.
 
 #include "controller/striper_calibration.hpp"
 #include "sensors/striper.hpp"
@@ -12,9 +11,7 @@
 namespace herbert::sensors {
 
 /// The calibration of `striper` on the robot of `sim`, as it stands now (call before the first
-/// step: only the robot's own frames matter, not where it stands). A deflection whose sheet
-/// meets the post below the floor, above the workspace or outside the image gets the window
-/// {far 0, near 255}, on which APPROACH never acts.
+/// step: only the robot's own frames matter, not where it stands).
 controller::StriperCalibration calibrateWorkspace(const Simulation& sim, const LightStriper& striper);
 
 }  // namespace herbert::sensors

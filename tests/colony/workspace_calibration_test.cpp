@@ -17,8 +17,11 @@ namespace herbert {
 namespace {
 
 std::string describe(const controller::StriperCalibration& c) {
-  std::string out = "workspace_x " + std::to_string(c.workspace_x) + "; far/near:";
-  for (const auto& row : c.approach) out += " " + std::to_string(row.far) + "/" + std::to_string(row.near);
+  std::string out = "workspace_x " + std::to_string(c.workspace_x) + "; rows:";
+  for (const auto& r : c.rows)
+    out += " {" + std::to_string(r.far) + ", " + std::to_string(r.near) + ", {" + std::to_string(r.near_post.x) + ", " +
+           std::to_string(r.near_post.disparity) + "}, {" + std::to_string(r.far_post.x) + ", " +
+           std::to_string(r.far_post.disparity) + "}},";
   return out;
 }
 
@@ -31,8 +34,12 @@ TEST(WorkspaceCalibration, TheCommittedTablesAreTheOnesMeasuredOnHerbertsStriper
   const controller::StriperCalibration committed = controller::herbertStriperCalibration();
   EXPECT_EQ(measured.workspace_x, committed.workspace_x) << describe(measured);
   for (int y = 0; y < vision::kDeflections; ++y) {
-    EXPECT_EQ(measured.approach[y].far, committed.approach[y].far) << "row " << y << ": " << describe(measured);
-    EXPECT_EQ(measured.approach[y].near, committed.approach[y].near) << "row " << y << ": " << describe(measured);
+    for (const auto post : {&controller::WorkspaceRow::near_post, &controller::WorkspaceRow::far_post}) {
+      EXPECT_EQ((measured.rows[y].*post).x, (committed.rows[y].*post).x) << "row " << y << ": " << describe(measured);
+      EXPECT_EQ((measured.rows[y].*post).disparity, (committed.rows[y].*post).disparity) << "row " << y;
+    }
+    EXPECT_EQ(measured.rows[y].far, committed.rows[y].far) << "row " << y << ": " << describe(measured);
+    EXPECT_EQ(measured.rows[y].near, committed.rows[y].near) << "row " << y << ": " << describe(measured);
   }
 }
 
@@ -67,18 +74,19 @@ TEST(WorkspaceCalibration, ACanInTheWorkspaceNeedsNoAligningOrApproaching) {
   const test::SweepResult centre = canBeyondEdge(arm::kWorkspaceCentreBeyondEdge_m);
   ASSERT_TRUE(centre.report.seen);
   const controller::CanSighting can = controller::toSighting(centre.report);
-  EXPECT_NEAR(can.x, c.workspace_x, controller::behavior::kAlignDeadZone);
   EXPECT_FALSE(controller::base::alignTable(can, c).has_value());
   EXPECT_FALSE(controller::base::approachTable(can, c).has_value()) << "row " << int(can.y) << " disparity "
                                                                      << int(can.disparity);
 }
 
 TEST(WorkspaceCalibration, ACanBeyondTheWorkspaceDrawsTheRobotOn) {
-  // 10 cm beyond the far boundary (26.25" out), in the arm's plane. (A can nearer than the near
-  // boundary, 13.75" out, at bench height is too near for the striper to see whole: retreating
-  // is covered by the table's own test, base_levels_test.)
+  // 15 cm beyond the far boundary (26.25" out), in the arm's plane. (Not nearer: the LOVPs
+  // report the mean disparity of the two side ends, which may end a line apart (kCoterminationRows),
+  // and one line down a can's side reads about 7 less, so a can 10 cm beyond reads 92 on line 17,
+  // the far boundary's own 92. A can nearer than the near boundary, 13.75" out, at bench height
+  // is too near for the striper to see whole: retreating is covered by base_levels_test.)
   const controller::StriperCalibration c = controller::herbertStriperCalibration();
-  const double far_m = arm::kWorkspaceCentreBeyondEdge_m + arm::kWorkspaceWidth_m / 2 + 0.10;
+  const double far_m = arm::kWorkspaceCentreBeyondEdge_m + arm::kWorkspaceWidth_m / 2 + 0.15;
   const test::SweepResult beyond = canBeyondEdge(far_m);
   ASSERT_TRUE(beyond.report.seen);
   EXPECT_EQ(controller::base::approachTable(controller::toSighting(beyond.report), c), body::BaseDrive::Increase);

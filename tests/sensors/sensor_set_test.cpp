@@ -25,14 +25,15 @@ bool sameRings(const body::SensorReadings& a, const body::SensorReadings& b) {
   return true;
 }
 
-// Herbert starts 0.78 m south of the west bench in the office: the readings at 2 s (after the
-// script's first drive) are the same for the same seed, and carry the time they were taken.
+// Herbert starts 0.78 m south of the west bench in the office: the readings at 1 s (before the
+// first striper sweep ends, at 1.07 s, so before anything the colony sees can turn him) are the
+// same for the same seed, and carry the time they were taken.
 TEST(SensorSet, SameSeedSameReadings) {
   const auto def = officeScenario();
-  const auto a = senseAt(def, 1, 2.0), b = senseAt(def, 1, 2.0);
+  const auto a = senseAt(def, 1, 1.0), b = senseAt(def, 1, 1.0);
   EXPECT_TRUE(sameRings(a, b));
   EXPECT_EQ(a.compass.heading_counts, b.compass.heading_counts);
-  EXPECT_DOUBLE_EQ(a.hand.time_s, 2.0);
+  EXPECT_DOUBLE_EQ(a.hand.time_s, 1.0);
   EXPECT_EQ(a.compass.status, body::SensorStatus::Good);
   EXPECT_EQ(a.arm.status, body::SensorStatus::Good);
   // Facing north (heading 90 deg in the world), the compass reads near 0 (within 15 degrees).

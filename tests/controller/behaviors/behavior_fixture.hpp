@@ -91,12 +91,14 @@ class Behaviors : public ::testing::Test {
   std::string winner(Resource resource, std::size_t wire = 0) const;
 
   /// The space tables these tests are written against (not a robot's): the workspace on scan
-  /// line 128, and on deflection y the window far 96 + 2y, near 160 + 2y.
+  /// line 128 on every deflection (no posts), and on deflection y the window far 96 + 2y, near 160 + 2y.
   static StriperCalibration testStriper() {
     StriperCalibration c{.workspace_x = 128};
     for (int y = 0; y < vision::kDeflections; ++y)
-      c.approach[static_cast<std::size_t>(y)] = {.far = static_cast<std::uint8_t>(96 + 2 * y),
-                                                 .near = static_cast<std::uint8_t>(160 + 2 * y)};
+      c.rows[static_cast<std::size_t>(y)] = {.far = static_cast<std::uint8_t>(96 + 2 * y),
+                                             .near = static_cast<std::uint8_t>(160 + 2 * y),
+                                             .near_post = {},
+                                             .far_post = {}};
     return c;
   }
 
