@@ -1,0 +1,70 @@
+// The report's experiments as regressions, run by `herbert batch` as a user would. Each fails
+// when the report's rate lies above the simulated rate's Wilson 95% interval. The trials are
+// seeded, so the outcome is fixed for a given build; were the outcomes fresh draws of a robot
+// whose true rate is the report's, the interval would miss it from below about 2.5% of the time.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "batch/wilson_interval.hpp"
+#include "tests/batch/batch_cli.hpp"
+#include "tests/cli/scratch_dir.hpp"
+
+namespace herbert {
+namespace {
+
+using test_support::runHerbert;
+using test_support::ScratchDir;
+using test_support::tableRows;
+
+/// Runs `trials` seeded trials of `scenario` into `out` and counts the successes. No trial may
+/// crash or diverge: a failure is the robot's, never the simulator's.
+std::int64_t successesOf(const std::string& scenario, int trials, const std::filesystem::path& out) {
+  const auto run = runHerbert({"batch", scenario, "--trials", std::to_string(trials), "--jobs", "2", "--out", out.string()});
+  EXPECT_EQ(run.status, 0) << run.err;
+  const auto db = out / "results.sqlite";
+  EXPECT_EQ(tableRows(db, "SELECT count(*) FROM trials WHERE outcome IN ('crashed', 'wall_limit', 'physics_error')").at(0),
+            "0")
+      << scenario;
+  return std::stoll(tableRows(db, "SELECT count(*) FROM trials WHERE outcome = 'success'").at(0));
+}
+
+void expectReportRateWithin(double report_rate, std::int64_t successes, std::int64_t trials) {
+  const auto interval = batch::wilsonInterval(successes, trials);
+  EXPECT_GE(interval.high, report_rate) << successes << " of " << trials << ": interval [" << interval.low << ", "
+                                        << interval.high << "]";
+}
+
+// Report 3.7: "On 30 consecutive trials, evenly distributed between the three environments
+// ... the hand achieved a 90% overall success rate" (figures 3-14 to 3-16: can on the table,
+// on a book, behind a book).
+TEST(Regression, TheArmGraspsInNineOfTenTrialsOverItsThreeEnvironments) {
+  constexpr double kReportRate = 0.9;
+  constexpr int kTrialsPerEnvironment = 10;
+  const ScratchDir dir;
+  std::int64_t successes = 0, trials = 0;
+  for (const std::string environment : {"table", "pedestal", "barrier"}) {
+    const std::int64_t s =
+        successesOf("scenarios/experiments/arm-" + environment + ".yaml", kTrialsPerEnvironment, dir / environment);
+    RecordProperty("successes_" + environment, std::to_string(s));
+    successes += s;
+    trials += kTrialsPerEnvironment;
+  }
+  RecordProperty("successes", std::to_string(successes) + " of " + std::to_string(trials));
+  expectReportRateWithin(kReportRate, successes, trials);
+}
+
+// Report 4.4, figure 4-19: visual centering put the can in the grab zone in 70% of 10 trials.
+TEST(Regression, CenteringPutsTheCanInTheGrabZoneInSevenOfTenTrials) {
+  constexpr double kReportRate = 0.7;
+  constexpr int kTrials = 10;
+  const ScratchDir dir;
+  const std::int64_t successes = successesOf("scenarios/experiments/centering.yaml", kTrials, dir / "centering");
+  RecordProperty("successes", std::to_string(successes) + " of " + std::to_string(kTrials));
+  expectReportRateWithin(kReportRate, successes, kTrials);
+}
+
+}  // namespace
+}  // namespace herbert
