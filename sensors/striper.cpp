@@ -326,7 +326,7 @@ void LightStriper::renderViews(const Simulation& sim) {
 vision::DisparityLine LightStriper::deflect(const Simulation& sim) {
   Views& v = *views_;
   const render::Scene& scene = v.scene.update(sim);
-  v.camera.pose = sim.body().linkFrame("striper_camera") * Eigen::AngleAxisd(def_.scan_tilt_rad, Eigen::Vector3d::UnitX());
+  v.camera.pose = cameraNow(sim).pose;
   if (viewsStale()) renderViews(sim);
   ++views_age_;
 
@@ -334,7 +334,7 @@ vision::DisparityLine LightStriper::deflect(const Simulation& sim) {
   const Eigen::Isometry3d laser = sim.body().linkFrame("laser_emitter");
   const double a = declination(row_);
   const Eigen::Vector3d origin = laser.translation();
-  const Eigen::Vector3d sheet_normal = laser.linear() * Eigen::Vector3d(std::sin(a), 0, std::cos(a));
+  const Eigen::Vector3d sheet_normal = sheetNormal(laser, row_);
   const Eigen::Vector3d sheet_forward = laser.linear() * Eigen::Vector3d(std::cos(a), 0, -std::sin(a));
   const Eigen::Vector3d sheet_side = laser.linear().col(1);
   const double fan = std::tan(def_.sheet_fan_rad / 2);
