@@ -268,20 +268,25 @@ void LightStriper::renderViews(const Simulation& sim) {
         // can make a highlight on it.
         if (min_lobe[material] > 1) continue;
         const Eigen::Vector3d x = f.position_m[src].cast<double>(), normal = f.normal[src].cast<double>();
-        const Eigen::Vector3d to_eye = eye - x;
-        const double r_camera = to_eye.norm();
-        // A lamp mirrored toward the camera (in units of the detection threshold).
-        double best_lobe = 0;
+        const Eigen::Vector3d to_eye = (eye - x).normalized();
+        // A lamp mirrored toward the camera (in units of the detection threshold). The lobe of
+        // lamp direction l, (2 (n.l) n - l).e, is l.m with m the eye's direction mirrored in the
+        // surface. Whether any lamp's lobe reaches min_lobe is tested without a root, as
+        // (m.L)^2 >= min_lobe^2 |L|^2 on the unnormalised L: most pixels fail it for every lamp.
+        const Eigen::Vector3d mirror = 2 * normal.dot(to_eye) * normal - to_eye;
+        const double least = min_lobe[material];
+        bool any = false;
         for (std::size_t k = 0; k < lights.size(); ++k) {
-          const Eigen::Vector3d to_lamp = (lights[k].at_m - x).normalized();
-          const double n_l = normal.dot(to_lamp);
-          lobes[k] = n_l <= 0 ? 0.0 : (2 * n_l * normal - to_lamp).dot(to_eye / r_camera);
-          best_lobe = std::max(best_lobe, lobes[k]);
+          const Eigen::Vector3d to_lamp = lights[k].at_m - x;
+          const double m_l = mirror.dot(to_lamp);
+          lobes[k] = normal.dot(to_lamp) > 0 && m_l > 0 ? m_l : 0.0;  // the lobe times |L|
+          any = any || (lobes[k] > 0 && m_l * m_l >= least * least * to_lamp.squaredNorm());
         }
-        if (best_lobe < min_lobe[material]) continue;  // no highlight can reach 1
+        if (!any) continue;  // no highlight can reach 1
         double g = 0;
         for (std::size_t k = 0; k < lights.size(); ++k)
-          if (lobes[k] > 0) g += lights[k].intensity * std::pow(lobes[k], def_.highlight_shininess);
+          if (lobes[k] > 0)
+            g += lights[k].intensity * std::pow(lobes[k] / (lights[k].at_m - x).norm(), def_.highlight_shininess);
         v.glare[i] = static_cast<float>(mirrored[material] * g * v.filter[i]);
       }
     }

@@ -67,18 +67,19 @@ struct StriperDef {
   /// The timer's "skinny line" circuit: brighter runs along the scan line longer than this are
   /// ambient light, not a spot (chosen; 4.1).
   int narrow_spot_px = 4;
-  /// The views are rendered again at most once per this many deflections (chosen: 4, 0.14 s, in
-  /// which the base turns at most 3.1 degrees and drives 35 mm), and only when the camera has
+  /// The views are rendered again at most once per this many deflections (chosen: 8, 0.275 s, in
+  /// which the base turns at most 6.2 degrees and drives 69 mm; 4 cost a third more striper
+  /// time for 1-2% more agreement with a render per deflection), and only when the camera has
   /// moved relative to some object, in that object's frame, by more than the tolerances since
   /// the last render (chosen: 1 cm or 1 degree, where what is hidden behind an edge changes by
   /// a pixel or two; smaller motions, such as the parked servos' hunting, are followed exactly
   /// by the rendered points themselves and need no render).
-  int views_interval_deflections = 4;
+  int views_interval_deflections = 8;
   double motion_tolerance_m = 0.01;
   double motion_tolerance_rad = 1 * kDeg;
-  /// Extra columns rendered on each side of the camera's field (chosen: 16 px, 3.75 degrees,
+  /// Extra columns rendered on each side of the camera's field (chosen: 32 px, 7.5 degrees,
   /// more than the base turns in views_interval_deflections).
-  int view_margin_px = 16;
+  int view_margin_px = 32;
   int shadow_map_width_px = 384;           ///< the laser's depth map (chosen: 9 mm at 2 m)
   int shadow_map_height_px = 256;
 };

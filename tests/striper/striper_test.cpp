@@ -343,7 +343,7 @@ TEST(StriperDeterminism, SameSceneTwiceGivesIdenticalImages) {
 // views_interval_deflections and carrying the rendered points along with their objects gives,
 // while Herbert turns or drives before a can on a bench and a wall, nearly the image that
 // rendering afresh at every deflection gives. Over 3 sweeps per motion, of the returns in
-// either image at least 90% (chosen; measured 92% turning, 93% driving) are in both within a
+// either image at least 90% (chosen; measured 95.5% turning, 93.4% driving) are in both within a
 // pixel of disparity. No reading moves by more: the rest are returns and gaps trading places
 // where the brightness is at the threshold (4.2's "narrow spikes") and the two renders sample
 // the surface at points a fraction of a pixel apart, or where an edge hid or bared something.
@@ -382,7 +382,7 @@ TEST(StriperTiming, RenderingOncePerIntervalMatchesRenderingEveryDeflection) {
                 fresh.renders());
     EXPECT_GE(agree, 0.9 * returns);
     EXPECT_EQ(moved, 0);
-    // 4 sweeps of 32 deflections: one render per 4, and the first.
+    // 4 sweeps of 32 deflections: at most one render per interval, and the first.
     EXPECT_LE(interval.renders(), 4 * kDeflections / sensors::StriperDef{}.views_interval_deflections + 1);
   }
 }
