@@ -1,15 +1,16 @@
 # The wall-following experiment (report 5.4, figure 5-15) on worlds/experiments/wall-course.yaml:
-# Herbert starts in the hall's south-west corner region facing east and must go round the line
-# of boxes (a U-turn), through the concave north-east corner and along the narrowing corridor to
-# its west end, touching nothing. Only the navigation levels below Strategic (Stall, Avoid,
-# Thigmo) drive the base; the arm stays parked. The report: 5 runs, near-identical paths, no box
-# hit, no backing up.
+# Herbert starts beside the line of boxes, about 0.3 m off its west face, facing north along it,
+# and must go round its end (a U-turn), through the concave corners and along the narrowing
+# corridor to its west end, touching nothing. He starts beside something because LIMBO holds the
+# base wherever the front half of the ring sees nothing (5.2): from open floor he never moves.
+# Only the navigation levels below Strategic (Stall, Avoid, Thigmo) drive the base; the arm
+# stays parked. The report: 5 runs, near-identical paths, no box hit, no backing up.
 name: wall-following
 world: ../../worlds/experiments/wall-course.yaml
 robot: ../../models/herbert.urdf
 start:
-  region: {min_m: [0.9, 0.9], max_m: [1.1, 1.1]}
-  heading_deg: [-5, 5]
+  region: {min_m: [2.20, 0.45], max_m: [2.30, 0.55]}
+  heading_deg: [85, 95]
 duration_s: 300
 seed: 4000
 success:

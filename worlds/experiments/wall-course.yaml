@@ -1,8 +1,9 @@
-# The wall-following course of report 5.4 (figure 5-15): one 9 x 5 m hall. Herbert starts in
-# its south-west, follows the line of boxes that juts north from the south wall round its end
-# (a U-turn), runs along the east wall into the concave north-east corner, and leaves west along
-# a corridor that narrows (a partition south of the north wall, its west end nearer). Box sizes
-# and the corridor's widths (1.2 m to 0.9 m) are chosen.
+# The wall-following course of report 5.4 (figure 5-15): one 9 x 5 m hall. Herbert starts west
+# of the line of boxes that juts north from the south wall, follows it round its end (a U-turn),
+# meets the south wall in a concave corner, runs east along it and north along the east wall into
+# the concave north-east corner, and leaves west along a corridor that narrows (a partition south
+# of the north wall, its west end nearer). Box sizes and the corridor's widths (1.15 m narrowing
+# to 0.85 m) are chosen.
 name: wall-course
 north_deg: 90
 
@@ -26,9 +27,11 @@ furniture:
   - {name: box_2, kind: box, at_m: [3.0, 0.80], size_m: [0.45, 0.50, 0.60], material: cardboard}
   - {name: box_3, kind: box, at_m: [3.0, 1.30], size_m: [0.45, 0.50, 0.60], material: cardboard}
   - {name: box_4, kind: box, at_m: [3.0, 1.80], size_m: [0.45, 0.50, 0.60], material: cardboard}
-  # The narrowing corridor's south side: two partitions, 1.2 m then 0.9 m from the north wall.
-  - {name: partition_east, kind: box, at_m: [5.0, 3.75], size_m: [2.0, 0.10, 1.2], material: white_paper}
-  - {name: partition_west, kind: box, at_m: [2.6, 4.05], size_m: [2.8, 0.10, 1.2], material: white_paper}
+  # The narrowing corridor's south side: one partition tapering from 1.15 m off the north wall's
+  # face (4.95) at its east end (x = 6.0) to 0.85 m at its west end (x = 1.2), so the corridor
+  # narrows gradually, as in figure 5-15 ("as the corridor narrows, the robot migrates slowly
+  # toward the centerline"): centre line from (6.0, 3.75) to (1.2, 4.05).
+  - {name: partition, kind: box, at_m: [3.6, 3.90], yaw_deg: -3.58, size_m: [4.809, 0.10, 1.2], material: white_paper}
 
 lights:
   - {name: lamp, at_m: [4.5, 2.5, 2.35], intensity: 1.0, ir_fraction: 0.1}
