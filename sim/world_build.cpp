@@ -137,7 +137,7 @@ BuiltWorld::BuiltWorld(const WorldDef& def, btDynamicsWorld& dynamics, Rng& plac
     info.m_rollingFriction = 0.0;
     info.m_spinningFriction = kCanSpinningFriction;
     btRigidBody* body = impl_->add(info, can.name, can.material, kGroupCan, kMaskCan);
-    body->setActivationState(DISABLE_DEACTIVATION);
+    body->setSleepingThresholds(kCanSleepSpeed_mps, kCanSleepSpin_radps);
     cans_.push_back({can.name, body, can.radius_m, can.height_m});
   }
 }

@@ -26,6 +26,13 @@ inline constexpr int kWorldObjectTag = 0x57524c44;
 /// Torsional friction of a can about its contact normal: without it a can held by its sides
 /// tips in the jaws (shared/bullet-notes.md, "Holding a 15 g can").
 inline constexpr double kCanSpinningFriction = 0.002;
+/// A can that has stayed slower than this for Bullet's 2 s sleeps: its contacts leave the solver
+/// (a third of the physics' cost in the office, where most cans stand untouched) until something
+/// awake touches it. The robot's colliders never sleep, so a can in or against his hand stays
+/// awake. Chosen: 1 mm/s and 0.01 rad/s; Bullet's defaults (0.8 m/s, 1 rad/s) would freeze a
+/// can rolling across the floor.
+inline constexpr double kCanSleepSpeed_mps = 0.001;
+inline constexpr double kCanSleepSpin_radps = 0.01;
 
 struct BuiltCan {
   std::string name;

@@ -1,4 +1,5 @@
 // The synchro-drive base (3.6): timed commands give closed-form distances and turns.
+#include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -89,6 +90,25 @@ TEST(BaseDrive, StallsAgainstAWall) {
   c.translate = BaseDrive::Decrease;
   rig.run(c, 1.0);
   EXPECT_FALSE(rig.sim->hardware().baseReadout().stalled);
+}
+
+// An untouched can sleeps (world_build.hpp: its contacts leave the solver once it has stayed
+// under 1 mm/s for Bullet's 2 s), and the base driving into it wakes it: a can on the floor
+// 0.37 m ahead of the base's front is asleep after 3 s, and 1 m of driving pushes it along.
+TEST(BaseDrive, WakesASleepingCanAndPushesIt) {
+  auto w = test::emptyWorld();
+  test::addCan(w, "can", {0.6, 0, 0});
+  test::Rig rig(std::move(w));
+  const btRigidBody& can = *rig.sim->world().cans().at(0).body;
+  body::ActuatorCommands c;
+  rig.run(c, 3.0);
+  EXPECT_EQ(can.getActivationState(), ISLAND_SLEEPING);
+  c.translate = BaseDrive::Increase;
+  rig.run(c, 1.0 / BaseDriveDef{}.speed_mps);
+  EXPECT_NE(can.getActivationState(), ISLAND_SLEEPING);
+  // The front (9" from the centre) meets the can after 0.34 m and pushes it for the rest of
+  // the metre: at least 0.5 m however it slides off the bumper (chosen margin).
+  EXPECT_GT(can.getWorldTransform().getOrigin().x() - 0.6, 0.5);
 }
 
 }  // namespace

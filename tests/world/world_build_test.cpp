@@ -81,7 +81,9 @@ TEST(WorldBuild, LabCanStandsOnTheBenchTop) {
   EXPECT_NEAR(can.radius_m, 0.033, 1e-12);
   EXPECT_NEAR(can.height_m, 0.122, 1e-12);
   EXPECT_NEAR(1 / can.body->getInvMass(), 0.015, 1e-12);
-  EXPECT_EQ(can.body->getActivationState(), DISABLE_DEACTIVATION);
+  EXPECT_EQ(can.body->getActivationState(), ACTIVE_TAG);  // awake, free to sleep when still
+  EXPECT_NEAR(can.body->getLinearSleepingThreshold(), kCanSleepSpeed_mps, 1e-15);
+  EXPECT_NEAR(can.body->getAngularSleepingThreshold(), kCanSleepSpin_radps, 1e-15);
   EXPECT_NEAR(can.body->getSpinningFriction(), 0.002, 1e-15);  // bullet-notes: holding a can
   EXPECT_EQ(can.body->getRollingFriction(), 0.0);
   EXPECT_NEAR(can.body->getFriction(), 0.8, 1e-12);  // aluminium in lab.yaml
