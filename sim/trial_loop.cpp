@@ -1,5 +1,7 @@
 #include "sim/trial_loop.hpp"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -11,6 +13,17 @@
 #include "sim/trial.hpp"
 
 namespace herbert {
+namespace {
+
+/// Gives the heap's free pages back to the system. Every mesh import (68 for Herbert in the
+/// office: the robot's checks and colliders, the world's, the striper's scene) allocates and
+/// frees assimp's 16 MB buffer, and glibc, having seen blocks that big come and go, keeps
+/// what is freed: 16 MB after the world and robot are built, 33 MB more after the striper's
+/// scene, 10 % of a trial process's peak. Called between those stages only, since a trim
+/// costs the next allocations their page faults.
+void returnFreedHeap() { malloc_trim(0); }
+
+}  // namespace
 
 TrialLoop::TrialLoop(const scenario::ScenarioDef& scenario, std::uint64_t seed, Striper striper, Stages stages)
     : scenario_(scenario),
@@ -31,10 +44,12 @@ TrialLoop::TrialLoop(const scenario::ScenarioDef& scenario, std::uint64_t seed, 
   std::stable_sort(knocks_.begin(), knocks_.end(), [](const auto& a, const auto& b) { return a.first.at_s < b.first.at_s; });
   sensors_.schedule(clock_);
   const bool colony = scenario.controller.kind == scenario::ControllerKind::Colony;
+  returnFreedHeap();
   if (colony || striper == Striper::Always) striper_ = std::make_unique<sensors::LightStriper>(sim_, robot_);
   if (colony)
     brain_.emplace(scenario.controller, stream(seed, "board_clocks"), sensors::calibrateWorkspace(sim_, *striper_),
                    scenario.faults, stream(seed, "fault_wires"));
+  returnFreedHeap();
 }
 
 std::optional<std::string> TrialLoop::step() {
