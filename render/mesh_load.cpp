@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "render/mesh_file.hpp"
+#include "render/mesh_file_cache.hpp"
 
 namespace herbert::render {
 namespace {
@@ -15,8 +16,9 @@ namespace {
 /// 32-sided cylinders come out smooth).
 constexpr float kCreaseAngleDeg = 60.0f;
 
-void addNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, const Eigen::Vector3f& scale,
-             MeshData& out) {
+/// Appends the triangles of `node` and its children in the file's frame and units: positions
+/// moved by the accumulated node transform, normals by its inverse transpose, normalised.
+void addNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, MeshData& out) {
   const aiMatrix4x4 transform = parent * node.mTransformation;
   aiMatrix3x3 rotation(transform);
   rotation.Inverse().Transpose();
@@ -29,19 +31,15 @@ void addNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
         const aiVector3D p = transform * mesh.mVertices[face.mIndices[k]];
         aiVector3D n = rotation * mesh.mNormals[face.mIndices[k]];
         n.Normalize();
-        out.positions.emplace_back(p.x * scale.x(), p.y * scale.y(), p.z * scale.z());
-        Eigen::Vector3f ns(n.x / scale.x(), n.y / scale.y(), n.z / scale.z());
-        out.normals.push_back(ns.normalized());
+        out.positions.emplace_back(p.x, p.y, p.z);
+        out.normals.emplace_back(n.x, n.y, n.z);
       }
     }
   }
-  for (unsigned c = 0; c < node.mNumChildren; ++c) addNode(scene, *node.mChildren[c], transform, scale, out);
+  for (unsigned c = 0; c < node.mNumChildren; ++c) addNode(scene, *node.mChildren[c], transform, out);
 }
 
-}  // namespace
-
-MeshData loadMesh(const std::string& path, const Eigen::Vector3d& scale) {
-  if (const std::string problem = meshFileProblem(path); !problem.empty()) throw std::runtime_error(problem);
+MeshData importMesh(const std::string& path) {
   Assimp::Importer importer;
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, kCreaseAngleDeg);
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_GenSmoothNormals |
@@ -49,7 +47,23 @@ MeshData loadMesh(const std::string& path, const Eigen::Vector3d& scale) {
   if (scene == nullptr || scene->mRootNode == nullptr)
     throw std::runtime_error(path + ": cannot read mesh: " + importer.GetErrorString());
   MeshData out;
-  addNode(*scene, *scene->mRootNode, aiMatrix4x4(), scale.cast<float>(), out);
+  addNode(*scene, *scene->mRootNode, aiMatrix4x4(), out);
+  return out;
+}
+
+}  // namespace
+
+MeshData loadMesh(const std::string& path, const Eigen::Vector3d& scale) {
+  if (const std::string problem = meshFileProblem(path); !problem.empty()) throw std::runtime_error(problem);
+  static MeshFileCache<MeshData> files;
+  const MeshData& file = files.get(path, importMesh);
+  const Eigen::Vector3f s = scale.cast<float>();
+  MeshData out;
+  out.positions.reserve(file.positions.size());
+  out.normals.reserve(file.normals.size());
+  for (const Eigen::Vector3f& p : file.positions) out.positions.push_back(p.cwiseProduct(s));
+  // A normal scales by the inverse of the scale, then back to unit length.
+  for (const Eigen::Vector3f& n : file.normals) out.normals.push_back(n.cwiseQuotient(s).normalized());
   return out;
 }
 

@@ -15,12 +15,11 @@
 namespace herbert {
 namespace {
 
-/// Gives the heap's free pages back to the system. Every mesh import (68 for Herbert in the
-/// office: the robot's checks and colliders, the world's, the striper's scene) allocates and
-/// frees assimp's 16 MB buffer, and glibc, having seen blocks that big come and go, keeps
-/// what is freed: 16 MB after the world and robot are built, 33 MB more after the striper's
-/// scene, 10 % of a trial process's peak. Called between those stages only, since a trim
-/// costs the next allocations their page faults.
+/// Gives the heap's free pages back to the system once the trial is built. Building it frees
+/// much more than it keeps (assimp's 16 MB buffer per mesh import, the striper's first renders
+/// and shader compiles), and glibc, having seen blocks that big come and go, keeps what is freed
+/// resident: 11 MB of a trial process's peak. Only here, since a trim costs the allocations
+/// after it their page faults.
 void returnFreedHeap() { malloc_trim(0); }
 
 }  // namespace
@@ -44,7 +43,6 @@ TrialLoop::TrialLoop(const scenario::ScenarioDef& scenario, std::uint64_t seed, 
   std::stable_sort(knocks_.begin(), knocks_.end(), [](const auto& a, const auto& b) { return a.first.at_s < b.first.at_s; });
   sensors_.schedule(clock_);
   const bool colony = scenario.controller.kind == scenario::ControllerKind::Colony;
-  returnFreedHeap();
   if (colony || striper == Striper::Always) striper_ = std::make_unique<sensors::LightStriper>(sim_, robot_);
   if (colony)
     brain_.emplace(scenario.controller, stream(seed, "board_clocks"), sensors::calibrateWorkspace(sim_, *striper_),

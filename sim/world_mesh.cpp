@@ -5,6 +5,7 @@
 #include <assimp/scene.h>
 
 #include "render/mesh_file.hpp"
+#include "render/mesh_file_cache.hpp"
 
 namespace herbert::world {
 namespace {
@@ -29,10 +30,7 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
   for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], transform, out);
 }
 
-}  // namespace
-
-TriangleMesh readTriangleMesh(const std::string& path) {
-  if (const std::string problem = render::meshFileProblem(path); !problem.empty()) throw MeshError(problem);
+TriangleMesh importTriangleMesh(const std::string& path) {
   Assimp::Importer importer;
   // ValidateDataStructure makes assimp refuse a scene whose face indices run past its vertices.
   const aiScene* scene =
@@ -47,6 +45,14 @@ TriangleMesh readTriangleMesh(const std::string& path) {
   for (const Eigen::Vector3d& v : mesh.vertices_m)
     if (!v.allFinite()) throw MeshError("the mesh '" + path + "' has a vertex that is not a finite number");
   return mesh;
+}
+
+}  // namespace
+
+TriangleMesh readTriangleMesh(const std::string& path) {
+  if (const std::string problem = render::meshFileProblem(path); !problem.empty()) throw MeshError(problem);
+  static render::MeshFileCache<TriangleMesh> files;
+  return files.get(path, importTriangleMesh);
 }
 
 }  // namespace herbert::world

@@ -1,6 +1,7 @@
 #pragma once
-// Triangle meshes of world objects, read through assimp. loadWorld reads each mesh once to check
-// it and take its bounds; BuiltWorld reads it again to make its Bullet shape.
+// Triangle meshes of world objects, read through assimp. loadWorld reads each mesh to check it
+// and take its bounds, BuiltWorld to make its Bullet shape; a file is parsed once per process
+// (render/mesh_file_cache.hpp).
 
 #include <Eigen/Core>
 #include <array>

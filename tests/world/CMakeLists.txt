@@ -5,5 +5,6 @@ herbert_test(world_tests world
   wall_plan_test.cpp
   world_errors_test.cpp
   placement_test.cpp
-  world_build_test.cpp)
+  world_build_test.cpp
+  mesh_files_test.cpp)
 target_link_libraries(world_tests PRIVATE herbert::sim)
