@@ -5,22 +5,62 @@
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
+#include <algorithm>
+#include <vector>
 
 namespace herbert {
+namespace {
+
+/// Bullet's multibody solver with a residual that counts every row: the largest change of any
+/// row's impulse in one Gauss-Seidel sweep, squared. Bullet 3.24's own leaves the multibody
+/// rows out, so its early exit stops after one sweep in a world of joints and loops.
+class ConvergingSolver final : public btMultiBodyConstraintSolver {
+ protected:
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
+                                btPersistentManifold** manifolds, int numManifolds, btTypedConstraint** constraints,
+                                int numConstraints, const btContactSolverInfo& info, btIDebugDraw* draw) override {
+    before_.clear();
+    forEachImpulse([this](btScalar impulse) { before_.push_back(impulse); });
+    btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, numBodies, manifolds, numManifolds,
+                                                      constraints, numConstraints, info, draw);
+    std::size_t k = 0;
+    btScalar largest = 0;
+    forEachImpulse([&](btScalar impulse) {
+      const btScalar change = impulse - before_[k++];
+      largest = std::max(largest, change * change);
+    });
+    return largest;
+  }
+
+ private:
+  template <typename F>
+  void forEachImpulse(F&& f) const {
+    for (const btConstraintArray* rows : {&m_tmpSolverContactConstraintPool, &m_tmpSolverNonContactConstraintPool,
+                                          &m_tmpSolverContactFrictionConstraintPool,
+                                          &m_tmpSolverContactRollingFrictionConstraintPool})
+      for (int i = 0; i < rows->size(); ++i) f((*rows)[i].m_appliedImpulse);
+    for (const btMultiBodyConstraintArray* rows :
+         {&m_multiBodyNonContactConstraints, &m_multiBodyNormalContactConstraints,
+          &m_multiBodyFrictionContactConstraints, &m_multiBodyTorsionalFrictionContactConstraints,
+          &m_multiBodySpinningFrictionContactConstraints})
+      for (int i = 0; i < rows->size(); ++i) f((*rows)[i].m_appliedImpulse);
+  }
+
+  std::vector<btScalar> before_;
+};
+
+}  // namespace
 
 PhysicsWorld::PhysicsWorld(const PhysicsWorldDef& def)
     : config_(std::make_unique<btDefaultCollisionConfiguration>()),
       dispatcher_(std::make_unique<btCollisionDispatcher>(config_.get())),
       broadphase_(std::make_unique<btDbvtBroadphase>()),
-      solver_(std::make_unique<btMultiBodyConstraintSolver>()),
+      solver_(std::make_unique<ConvergingSolver>()),
       world_(std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
                                                           config_.get())) {
   world_->setGravity(btVector3(0, 0, -def.gravity_mps2));
   world_->getSolverInfo().m_numIterations = def.solver_iterations;
-  // Never stop iterating early: the solver's residual leaves out multibody constraint rows, so
-  // in a world without rigid contacts it reads 0 after one sweep and the parallelogram loops,
-  // motors and gears would be solved by a single Gauss-Seidel pass.
-  world_->getSolverInfo().m_leastSquaresResidualThreshold = -1.0;
+  world_->getSolverInfo().m_leastSquaresResidualThreshold = def.residual_threshold_ns * def.residual_threshold_ns;
   world_->getSolverInfo().m_erp = def.error_reduction;
 
   // Two friction directions, kept from step to step: without them a can on a table creeps
