@@ -73,6 +73,7 @@ ordered_json toJson(const PeerBench& b) {
   bullet["engine"] = "Bullet " + bulletVersion() + " btMultiBody (double)";
   bullet["stage"] = "physics + one ray per ring IR";
   bullet["solver_iterations"] = b.start.bullet_solver_iterations;
+  bullet["solver_tolerance_ns"] = b.start.bullet_solver_tolerance_ns;
   bullet["physics_alone"] = runJson(b.fastest[kBulletPhysics], b.all_wall_s[kBulletPhysics]);
   ordered_json mujoco = runJson(b.fastest[kMujoco], b.all_wall_s[kMujoco]);
   const peer::MujocoModelSummary& m = b.start.mujoco;
@@ -130,8 +131,9 @@ std::string table(const PeerBench& b) {
   out << std::setprecision(2) << "Bullet / MuJoCo speed, with the rays: " << b.ratio(kBullet, kMujoco, false)
       << " (in CPU time " << b.ratio(kBullet, kMujoco, true) << "); physics alone: "
       << b.ratio(kBulletPhysics, kMujocoPhysics, false) << '\n'
-      << "solvers: Bullet sequential impulse, " << b.start.bullet_solver_iterations << " iterations; MuJoCo " << m.solver
-      << ", up to " << m.iterations << " iterations (tolerance " << std::scientific << std::setprecision(0)
+      << "solvers: Bullet sequential impulse, up to " << b.start.bullet_solver_iterations << " sweeps (tolerance "
+      << std::scientific << std::setprecision(0) << b.start.bullet_solver_tolerance_ns << std::fixed << " N s); MuJoCo "
+      << m.solver << ", up to " << m.iterations << " iterations (tolerance " << std::scientific << std::setprecision(0)
       << m.tolerance << std::fixed << "), " << m.integrator << ", " << m.cone << " cones\n"
       << "MuJoCo model: " << m.bodies << " bodies, " << m.joints << " joints, " << m.geoms << " geoms, " << m.actuators
       << " position servos, " << m.equalities << " equalities, " << m.rangefinders << " rangefinders\n"
@@ -161,7 +163,7 @@ CLI::App* addBenchPeerCommand(CLI::App& app, BenchPeerOptions& options) {
       "along its axis every step; MuJoCo alone (sensors off); and MuJoCo with its rangefinders. "
       "MuJoCo: the same URDF through MuJoCo's URDF compiler, the same world's walls, furniture and cans where the "
       "trial put them, the base and driven joints held by position servos, one rangefinder per ring IR, mj_step "
-      "every step. Not equal: the solvers (Bullet's sequential impulse at a fixed iteration count, MuJoCo's "
+      "every step. Not equal: the solvers (Bullet's sequential impulse sweeps until no impulse changes by its tolerance, MuJoCo's "
       "Newton to a tolerance), contact models (Bullet's margins and friction product, MuJoCo's soft constraints "
       "and friction maximum, a mesh's convex hull), the rays (Bullet's stop at the IR's reach and pass through "
       "the robot; MuJoCo's are unbounded and pass through the base only), and the trial's own IR cones at 20 Hz "

@@ -4,6 +4,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -96,7 +97,9 @@ StartComparison compareAtStart(const scenario::ScenarioDef& scenario, std::uint6
   const peer::MujocoScene scene(peer::peerSceneOf(loop, scenario));
   StartComparison start;
   start.mujoco = scene.summary();
-  start.bullet_solver_iterations = loop.sim().physics().dynamics().getSolverInfo().m_numIterations;
+  const btContactSolverInfo& solver = loop.sim().physics().dynamics().getSolverInfo();
+  start.bullet_solver_iterations = solver.m_numIterations;
+  start.bullet_solver_tolerance_ns = std::sqrt(std::max(0.0, solver.m_leastSquaresResidualThreshold));
   std::vector<double> bullet_m;
   rays.cast(loop.sim(), bullet_m);
   RayAgreement& a = start.rays;

@@ -50,6 +50,7 @@ struct StartComparison {
   RayAgreement rays;
   peer::MujocoModelSummary mujoco;
   int bullet_solver_iterations = 0;
+  double bullet_solver_tolerance_ns = 0.0;  ///< the impulse change below which its sweeps stop
 };
 StartComparison compareAtStart(const scenario::ScenarioDef& scenario, std::uint64_t seed);
 

@@ -15,8 +15,8 @@ namespace herbert {
 
 struct PhysicsWorldDef {
   double gravity_mps2 = 9.81;
-  /// Enough for the two parallelogram loops and a firm grasp: at 50 iterations the hand keeps
-  /// level within 0.3 degrees and the loops close within 1.2 mm across the workspace (20: 0.6
+  /// Sweeps at most: enough for the two parallelogram loops and a firm grasp (all 50: the hand
+  /// level within 0.25 degrees and the loops closed within 1.5 mm across the workspace; 20: 0.6
   /// degrees and 2.8 mm).
   int solver_iterations = 50;
   /// The solver stops sweeping once no constraint row's impulse changed by more than this in

@@ -38,7 +38,7 @@ TEST(Parallelogram, KeepsTheHandLevelAcrossTheWorkspaceMovingAndUnderGravity) {
     rig.run(c, seconds, watch);
   }
   EXPECT_LT(worst_rad, 1.0 * kDeg);  // issue: within 1 degree everywhere
-  EXPECT_LT(worst_gap_m, 2e-3);      // loops stay closed within 2 mm (measured 1.2 mm at 50 iterations)
+  EXPECT_LT(worst_gap_m, 2e-3);      // loops stay closed within 2 mm (measured 1.5 mm)
   EXPECT_FALSE(rig.sim->health());
 }
 
