@@ -5,35 +5,38 @@
 // Herbert's eleven mesh files three times (the robot's checks, the world's colliders, the
 // striper's scene) and a batch worker builds the same robot and world for every trial.
 
-#include <cstdint>
-#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
-#include <tuple>
 
 namespace herbert::render {
 
 template <typename Mesh>
 class MeshFileCache {
  public:
-  /// The mesh `parse(path)` returned for this file as it is now: the same path, size and
-  /// modification time as at the parse. A file that cannot be stat'ed is parsed every time, so
-  /// the parser reports what is wrong with it; a parse that throws is not kept.
+  /// The mesh `parse(path)` returns for the file's bytes as they are now. One entry per path,
+  /// checked against the whole file on every call (a few kilobytes to read, where a size and a
+  /// time stamp would miss a rewrite within the clock's tick): a fuzzer rewriting one file keeps
+  /// one entry. A file that cannot be read is parsed every time, so the parser reports what is
+  /// wrong with it; a parse that throws is not kept.
   template <typename Parse>
   const Mesh& get(const std::string& path, Parse&& parse) {
-    std::error_code ec;
-    const auto size = std::filesystem::file_size(path, ec);
-    const auto time = ec ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(path, ec);
-    if (ec) return uncached_ = parse(path);
-    const Key key{path, size, static_cast<std::int64_t>(time.time_since_epoch().count())};
-    auto found = meshes_.find(key);
-    if (found == meshes_.end()) found = meshes_.emplace(key, parse(path)).first;
-    return found->second;
+    std::ifstream in(path, std::ios::binary);
+    if (!in.is_open()) return uncached_ = parse(path);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto found = files_.find(path);
+    if (found != files_.end() && found->second.bytes == bytes) return found->second.mesh;
+    Entry entry{std::move(bytes), parse(path)};
+    return files_.insert_or_assign(path, std::move(entry)).first->second.mesh;
   }
 
  private:
-  using Key = std::tuple<std::string, std::uintmax_t, std::int64_t>;
-  std::map<Key, Mesh> meshes_;
+  struct Entry {
+    std::string bytes;
+    Mesh mesh;
+  };
+  std::map<std::string, Entry> files_;
   Mesh uncached_;
 };
 

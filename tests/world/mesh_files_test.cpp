@@ -16,6 +16,8 @@ namespace {
 
 constexpr char kOneTriangle[] = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
 constexpr char kTwoTriangles[] = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n";
+/// kOneTriangle with its second corner moved: the same size, written within the same clock tick.
+constexpr char kOneWiderTriangle[] = "v 0 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\n";
 
 void write(const std::string& path, const char* text) {
   std::ofstream(path) << text;
@@ -28,9 +30,14 @@ TEST(MeshFiles, ARewrittenFileIsReadAgain) {
   EXPECT_EQ(world::readTriangleMesh(path).triangles.size(), 1u);
   EXPECT_EQ(render::loadMesh(path).positions.size(), 3u);  // three corners per triangle
   EXPECT_EQ(world::readTriangleMesh(path).triangles.size(), 1u);
-  write(path, kTwoTriangles);  // another size, so a new key even within the clock's resolution
+  write(path, kTwoTriangles);
   EXPECT_EQ(world::readTriangleMesh(path).triangles.size(), 2u);
   EXPECT_EQ(render::loadMesh(path).positions.size(), 6u);
+  write(path, kOneTriangle);
+  EXPECT_EQ(render::loadMesh(path).positions[1], Eigen::Vector3f(1, 0, 0));
+  write(path, kOneWiderTriangle);
+  EXPECT_EQ(render::loadMesh(path).positions[1], Eigen::Vector3f(2, 0, 0));
+  EXPECT_EQ(world::readTriangleMesh(path).vertices_m[1], Eigen::Vector3d(2, 0, 0));
 }
 
 TEST(MeshFiles, EachReadIsScaledAsAsked) {
