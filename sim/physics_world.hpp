@@ -23,7 +23,8 @@ struct PhysicsWorldDef {
   /// the last sweep (chosen: 1 mN s, 0.24 N over a 240 Hz step). The arm keeps its margins: hand
   /// level within 0.27 degrees and loops closed within 1.5 mm (0.25 and 1.5 with every sweep), a
   /// gripped can slips 1.2 mm and tilts 1.5 degrees in 30 s at full speed (0.6 mm, 0.75). The
-  /// office colony trial then needs 31 sweeps a step on average instead of 50. 0: never early.
+  /// office colony trial then needs 31 sweeps a step on average instead of 50. 0: only when
+  /// nothing changes at all.
   double residual_threshold_ns = 1e-3;
   /// Share of a joint constraint's position error corrected per step (Bullet's default 0.2
   /// lets the loaded parallelogram loops open by 3 mm). Contacts keep Bullet's 0.2: a harsher

@@ -71,16 +71,13 @@ struct BuiltWorld::Impl {
             btVector3(part.shape.radius_m, part.shape.radius_m, part.shape.height_m / 2)));
         break;
       case ShapeKind::Mesh: {
-        auto cached = mesh_files.find(part.shape.mesh_path);
-        if (cached == mesh_files.end()) {
-          try {
-            cached = mesh_files.emplace(part.shape.mesh_path, readTriangleMesh(part.shape.mesh_path)).first;
-          } catch (const MeshError& e) {
-            throw InputError(part.shape.mesh_path, 0, e.what());
-          }
+        TriangleMesh m;  // parsed once per process (render/mesh_file_cache.hpp)
+        try {
+          m = readTriangleMesh(part.shape.mesh_path);
+        } catch (const MeshError& e) {
+          throw InputError(part.shape.mesh_path, 0, e.what());
         }
         auto triangles = std::make_unique<btTriangleMesh>();
-        const TriangleMesh& m = cached->second;
         const Eigen::Vector3d& s = part.shape.mesh_scale;
         for (const auto& t : m.triangles)
           triangles->addTriangle(bt(Eigen::Vector3d(m.vertices_m[t[0]].cwiseProduct(s))),
@@ -99,7 +96,6 @@ struct BuiltWorld::Impl {
   }
 
   btDynamicsWorld& dynamics;
-  std::map<std::string, TriangleMesh> mesh_files;
   std::vector<std::unique_ptr<btTriangleMesh>> meshes;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
