@@ -1,5 +1,6 @@
 #include "controller/vision/lovp_stages.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -22,9 +23,25 @@ void LovpStage::reset() {
   clearTables();
 }
 
+namespace {
+
+/// Whether [first, end) is the foot of a wide run of `line` (the line above): under a run of at
+/// least kMinFeatureWidthPx, each of its ends within a side's largest dent of that run's.
+bool isFootOfWideRun(const LovpLine& line, int first, int end) {
+  if (!line.binary[first]) return false;
+  int left = first, right = first;
+  while (left > 0 && line.binary[left - 1]) --left;
+  while (right < kScanLines - 1 && line.binary[right + 1]) ++right;
+  return right - left + 1 >= kMinFeatureWidthPx && end - 1 <= right && first - left <= kMaxSideWanderPx &&
+         right - (end - 1) <= kMaxSideWanderPx;
+}
+
+}  // namespace
+
 void BinarizeStage::process(LovpLine& newer, LovpLine* older) {
   for (int x = 0; x < kScanLines; ++x) newer.binary[x] = newer.disparity[x] != kNoReturn ? 1 : 0;
-  // Delete runs narrower than the minimum feature width.
+  // Delete features narrower than the minimum width: narrow runs, except the foot of a wide run
+  // above (a can's bottom line, cut short by what it stands on, is still the can: 4.2).
   for (int x = 0; x < kScanLines;) {
     if (!newer.binary[x]) {
       ++x;
@@ -32,7 +49,7 @@ void BinarizeStage::process(LovpLine& newer, LovpLine* older) {
     }
     int end = x;
     while (end < kScanLines && newer.binary[end]) ++end;
-    if (end - x < kMinFeatureWidthPx)
+    if (end - x < kMinFeatureWidthPx && !(older != nullptr && isFootOfWideRun(*older, x, end)))
       for (int k = x; k < end; ++k) newer.binary[k] = 0;
     x = end;
   }
@@ -140,7 +157,10 @@ void CoterminationStage::process(LovpLine& newer, LovpLine* /*older*/) {
     c.right_x = right.x;
     c.bottom_x = (left.x + right.x) / 2;
     c.disparity = (left.disparity + right.disparity) / 2.0;
-    c.aspect = static_cast<double>((bottom - c.top_row + 1) * kVerticalStretch) / (right.x - left.x + 1);
+    // The can's width is the wider of its top and its sides' ends: a foot cut short by what the
+    // can stands on is narrower than the can.
+    const int width = std::max(right.x - left.x, left.top_right_x - left.top_left_x) + 1;
+    c.aspect = static_cast<double>((bottom - c.top_row + 1) * kVerticalStretch) / width;
     if (c.aspect < kMinCanAspect || c.aspect > kMaxCanAspect) continue;
     candidates_.push_back(c);
     if (best_ < 0 || std::abs(c.aspect - kCanAspect) < std::abs(candidates_[best_].aspect - kCanAspect))

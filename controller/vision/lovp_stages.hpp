@@ -50,9 +50,11 @@ class LovpStage {
   std::optional<LovpLine> new_space_, old_space_;  ///< old-space lives only during receive()
 };
 
-/// Stage 1 (figure 4-9): 1 wherever there is a reading, runs narrower than kMinFeatureWidthPx
-/// deleted, then left/right/top/bottom edges marked from the pixels above and beside (none at
-/// the image's left and right borders, chosen: an object cut by them is not known to end there).
+/// Stage 1 (figure 4-9): 1 wherever there is a reading, features narrower than
+/// kMinFeatureWidthPx deleted (runs that narrow, unless each of their ends lies within
+/// kMaxSideWanderPx of a wide run's just above: its foot, chosen), then left/right/top/bottom
+/// edges marked from the pixels above and beside (none at the image's left and right borders,
+/// chosen: an object cut by them is not known to end there).
 class BinarizeStage final : public LovpStage {
   void process(LovpLine& newer, LovpLine* older) override;
 };
@@ -76,8 +78,9 @@ class SideStage final : public LovpStage {
   std::vector<Chain> chains_;  ///< open chains
 };
 
-/// Stage 4: two sides of one top that end on the same line make a can candidate; keeps the
-/// candidate whose aspect ratio is closest to kCanAspect.
+/// Stage 4: two sides of one top that end on the same line make a can candidate, its aspect
+/// ratio its lines (stretched) over the wider of its top and its bottom; keeps the candidate
+/// whose aspect ratio is closest to kCanAspect.
 class CoterminationStage final : public LovpStage {
   void process(LovpLine& newer, LovpLine* older) override;
   void clearTables() override;

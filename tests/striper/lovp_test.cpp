@@ -60,6 +60,29 @@ TEST(Lovp, NarrowFeaturesAreDeletedButSmallCansKept) {
 }
 
 // 4.2: tops of 40 px or more are not cans (a can 15" away spans under 40).
+// 4.2, "features narrower than 6 pixels": the sheet that grazes a can's foot lights only its
+// middle (the limbs stand behind, where the sheet is already below the bench top), a run
+// narrower than 6 px under the can. It is the can's, not a feature of its own: kept, the can's
+// bottom on it and its aspect taken over the can's 8 px width, not the foot's 4. A narrow run
+// under a wide one but not within a side's dent (4 px) of both its ends is still noise.
+TEST(Lovp, CanFootNarrowerThanAFeatureIsKept) {
+  DisparityImage image = blankImage();
+  fill(image, 10, 11, 60, 67, 50);     // the can: 8 px, two lines
+  fill(image, 12, 12, 62, 65, 48);     // its foot: 4 px, 2 in from each side
+  fill(image, 10, 11, 100, 115, 70);   // a wide blob ...
+  fill(image, 12, 13, 110, 112, 70);   // ... with a 3 px streak hanging 10 px in from its left
+  std::array<LovpLine, kDeflections> lines;
+  const CanReport report = findCan(image, &lines);
+  ASSERT_TRUE(report.seen);
+  EXPECT_EQ(report.y, 12);
+  EXPECT_EQ(report.x, 63);  // (62 + 65) / 2
+  EXPECT_EQ(report.disparity, 48);
+  EXPECT_NEAR(report.candidates[static_cast<std::size_t>(report.chosen)].aspect, 3.0 * 8 / 8, 1e-12);
+  EXPECT_EQ(lines[12].binary[63], 1);
+  EXPECT_EQ(lines[12].binary[111], 0);
+  EXPECT_EQ(lines[13].binary[111], 0);
+}
+
 TEST(Lovp, LongTopsAreNotCans) {
   DisparityImage image = blankImage();
   fill(image, 5, 20, 10, 49, 80);  // 40 px

@@ -18,7 +18,7 @@ using vision::kNoReturn;
 using vision::kScanLines;
 constexpr double kDeg = std::numbers::pi / 180;
 /// Placements of the coverage grid's 35 at which the can must be reported (see the test).
-constexpr int kMinReported = 33;
+constexpr int kMinReported = 34;
 
 /// Scene instance index of a part or can by name.
 int instanceOf(const sensors::LightStriper& striper, const std::string& name) {
@@ -56,16 +56,13 @@ int readingsOf(const sensors::StriperSweep& sweep, int instance) {
 // grows with the can's, and lies within 0.1 m of its near foot's (chosen: the bottom line's sheet
 // meets the can up to a deflection, 1.9 degrees, above its foot). Deterministic: no odds.
 //
-// The issue asks for 95% (34 of 35); the simulator reaches 33 (94%), asserted here so that it
-// cannot slip. (31 while the benches' dark wood returned 0.20 of the red: the whole top then
-// returned a stripe and the can's right side ran into it.) The two misses (the log prints every
-// placement) are the LOVPs':
-// - 0.5 m, 17.5 degrees right: the can stands one line above the near part of the bench top,
-//   whose returns at 0.15 to 0.35 m are bright; below its top line the right side runs into them
-//   (11 px to the right in one line), so the sides end 4 lines apart, more than
-//   kCoterminationRows;
-// - 1.8 m dead ahead: the can is 1.8 deflections tall and its second stripe, cut at the limbs
-//   by the bench top, is narrower than the 6 px the LOVPs keep.
+// 95% (34 of 35), as the issue asks. The one miss (the log prints every placement) is the
+// LOVPs': at 0.5 m, 17.5 degrees right, the can stands one line above the near part of the bench
+// top, whose returns 0.15 to 0.35 m behind it are bright; from the can's second line its right
+// side runs into them (figure 4-7: nothing isolates the lit side), so the sides end 3 lines
+// apart, more than kCoterminationRows. Denser grids miss the same way at 0.5 m (a third of the
+// bearings) and, at 1.8 m, where the can is 1.9 deflections tall, when the sheet misses its foot
+// and it has one line (14 x 15 placements: 203 of 210; 9 x 13: 108 of 117).
 TEST(StriperCanFinding, CanOnBenchIsReportedAcrossTheCoverage) {
   constexpr double kCanRadius = 0.033;
   const double ranges[] = {0.5, 0.825, 1.15, 1.475, 1.8};
