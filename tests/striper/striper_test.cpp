@@ -1,6 +1,7 @@
 // The light-striper in scenes built in code (report 4.1, 4.2; figures 4-6, 4-7).
 
 #include <gtest/gtest.h>
+#include <urdf_model/model.h>
 
 #include <algorithm>
 #include <array>
@@ -190,6 +191,52 @@ TEST(StriperGeometry, TheParkedArmIsOutOfTheCameraAndLaser) {
   EXPECT_GT(old.seen, 0);
   EXPECT_GT(old.shadowing, 0);
   std::printf("old park: %d arm points in the camera's view, %d shadowing it\n", old.seen, old.shadowing);
+}
+
+/// Where one sweep's readings on Herbert's own links lie, his arm parked as `hardware` says.
+struct OwnReadings {
+  int count = 0;
+  double mean_x = 0, mean_row = 0;  ///< scan line (0 left) and deflection (0 top)
+};
+
+OwnReadings ownReadings(const HardwareDef& hardware) {
+  Rig rig(striperWorld(), {}, 240.0, hardware);
+  sensors::LightStriper striper(*rig.sim, herbertUrdf());
+  for (int row = 0; row < kDeflections; ++row) striper.deflect(*rig.sim);
+  std::vector<int> own;
+  for (const auto& [name, link] : herbertUrdf().model->links_)
+    if (const int instance = instanceOf(striper, name); instance >= 0) own.push_back(instance);
+  OwnReadings r;
+  for (int row = 0; row < kDeflections; ++row)
+    for (int x = 0; x < kScanLines; ++x)
+      if (std::ranges::count(own, striper.lastSweep()->object[static_cast<std::size_t>(row)][static_cast<std::size_t>(x)])) {
+        ++r.count;
+        r.mean_x += x;
+        r.mean_row += row;
+      }
+  if (r.count > 0) {
+    r.mean_x /= r.count;
+    r.mean_row /= r.count;
+  }
+  return r;
+}
+
+// Figure 4-6: "the lump in the lower right corner is not part of the exterior scene at all, but
+// is the top of the robot's hand". Herbert's links are in the striper's scene: the hand held out
+// 0.3 m beyond the base's front edge at 0.8 m (bench height) returns stripes like anything else,
+// in the lower right quarter of the image (the arm is 0.21 m right of the camera); parked, the
+// arm gives none (expected 0, exactly).
+TEST(StriperGeometry, TheRobotsOwnHandAppearsWhenInView) {
+  HardwareDef held_out;
+  held_out.park_beyond_edge_m = 0.3;
+  held_out.park_height_m = 0.8;
+  const OwnReadings out = ownReadings(held_out), parked = ownReadings({});
+  std::printf("readings on Herbert's own links: %d held out (mean scan line %.0f, deflection %.1f), %d parked\n",
+              out.count, out.mean_x, out.mean_row, parked.count);
+  EXPECT_GT(out.count, 0);
+  EXPECT_GT(out.mean_x, kScanLines / 2);
+  EXPECT_GT(out.mean_row, kDeflections / 2);
+  EXPECT_EQ(parked.count, 0);
 }
 
 // Figure 4-7: the camera sits left of the laser, so a vertical edge's shadow shows on the left
