@@ -61,8 +61,10 @@ struct RobotBody::Owned {
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
 };
 
+double contactReach_m(double step_s) { return 2.0 * kMaxApproach_mps * step_s; }
+
 RobotBody::RobotBody(const RobotDescription& description, btMultiBodyDynamicsWorld& world, const PlanarPose& start,
-                     const std::map<std::string, double>& initial_joints)
+                     const std::map<std::string, double>& initial_joints, double contact_reach_m)
     : world_(world), owned_(std::make_unique<Owned>()) {
   const urdf::ModelInterface& model = *description.model;
   std::map<std::string, int> group_of_link;
@@ -225,6 +227,8 @@ RobotBody::RobotBody(const RobotDescription& description, btMultiBodyDynamicsWor
     collider->setSpinningFriction(spinning);
     collider->setUserIndex(-1);  // not a world material (see world_build.hpp)
     collider->setActivationState(DISABLE_DEACTIVATION);
+    // A manifold solves its points within the lesser of its two objects' thresholds.
+    collider->setContactProcessingThreshold(contact_reach_m);
     world_.addCollisionObject(collider.get(), group, mask);
     body_->getLink(link).m_collider = collider.get();
     owned_->shapes.push_back(std::move(compound));

@@ -28,12 +28,23 @@ struct PlanarPose {
 /// Indices of the three virtual planar joints among the multibody's links.
 enum PlanarLink : int { kPlanarX = 0, kPlanarY = 1, kPlanarYaw = 2 };
 
+/// How far apart one of Herbert's contact points may lie and still get a row in the solver, for
+/// a physics step of `step_s`. Bullet keeps every point within its 2 cm breaking threshold and by
+/// default solves them all, and each multibody row costs a pass over the arm's joints; a gap
+/// closes only at the approach speed times the step, so points farther than two steps at the
+/// fastest approach (kMaxApproach_mps) cannot touch before the next step makes them again.
+double contactReach_m(double step_s);
+/// The fastest any link of Herbert nears anything (chosen: 1 m/s, above the base's 0.25 m/s, its
+/// 22.5 deg/s turn at the arm's 1 m reach and the arm's 0.3 rad/s joints together).
+inline constexpr double kMaxApproach_mps = 1.0;
+
 class RobotBody {
  public:
   /// `initial_joints` gives start positions (rad or m) by URDF joint name; others start at 0.
-  /// Mimic joints follow their leader. Throws InputError if a loop does not close at the start.
+  /// Mimic joints follow their leader. Contact points farther apart than `contact_reach_m` get
+  /// no solver row (contactReach_m). Throws InputError if a loop does not close at the start.
   RobotBody(const RobotDescription& description, btMultiBodyDynamicsWorld& world, const PlanarPose& start,
-            const std::map<std::string, double>& initial_joints);
+            const std::map<std::string, double>& initial_joints, double contact_reach_m);
   ~RobotBody();
   RobotBody(const RobotBody&) = delete;
   RobotBody& operator=(const RobotBody&) = delete;

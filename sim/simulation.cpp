@@ -24,7 +24,8 @@ Simulation::Simulation(const world::WorldDef& world, const robot::RobotDescripti
                        const HardwareDef& hardware)
     : step_s_(1.0 / physics_rate_hz),
       world_(std::make_unique<world::BuiltWorld>(world, physics_.dynamics(), placements)),
-      body_(std::make_unique<robot::RobotBody>(robot, physics_.dynamics(), start, parkConfiguration(robot, hardware))),
+      body_(std::make_unique<robot::RobotBody>(robot, physics_.dynamics(), start, parkConfiguration(robot, hardware),
+                                               robot::contactReach_m(step_s_))),
       hardware_(std::make_unique<HerbertHardware>(hardware, robot, *body_, physics_.dynamics())) {}
 
 Simulation::~Simulation() = default;
