@@ -1,5 +1,6 @@
 // The URDF-to-btMultiBody builder: structure, masses, frames, loop closure at the start.
 #include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <gtest/gtest.h>
 #include <urdf_model/model.h>
 
@@ -36,6 +37,33 @@ TEST(RobotBody, MergedLinksKeepTheirMassAndFramesSitWhereTheUrdfSays) {
   EXPECT_NEAR(ir.translation().y(), -2.0 + 9 * 0.0254 * std::sin(a), 1e-6);
   const Eigen::Vector3d beam = ir.linear().col(0);
   EXPECT_NEAR(beam.dot(Eigen::Vector3d(std::cos(a), std::sin(a), 0)), 1.0, 1e-9);  // looks radially out
+}
+
+// Contact points of Herbert's links get solver rows only within contactReach_m: two 240 Hz
+// steps at kMaxApproach_mps, 2 x 1 m/s / 240 = 8.33 mm (expected to 1e-12). The base stands
+// 1 cm over the floor (its planar slides carry it): Bullet keeps floor points of it, inside its
+// breaking threshold, but they lie beyond the reach, so none is solved; every manifold
+// with a link of Herbert carries the reach.
+TEST(RobotBody, ContactPointsBeyondTheReachGetNoSolverRow) {
+  test::Rig rig(test::emptyWorld());
+  rig.run({}, 0.1);
+  EXPECT_NEAR(robot::contactReach_m(1.0 / 240), 2.0 / 240, 1e-12);
+  auto* dispatcher = rig.sim->physics().dynamics().getDispatcher();
+  int floor_points = 0;
+  for (int i = 0; i < dispatcher->getNumManifolds(); ++i) {
+    const btPersistentManifold* m = dispatcher->getManifoldByIndexInternal(i);
+    const auto* link0 = btMultiBodyLinkCollider::upcast(m->getBody0());
+    const auto* link1 = btMultiBodyLinkCollider::upcast(m->getBody1());
+    if (link0 == nullptr && link1 == nullptr) continue;
+    EXPECT_NEAR(m->getContactProcessingThreshold(), robot::contactReach_m(rig.sim->step_s()), 1e-12);
+    const int link = link0 != nullptr ? link0->m_link : link1->m_link;
+    if (link != robot::kPlanarYaw) continue;  // the base
+    for (int k = 0; k < m->getNumContacts(); ++k) {
+      ++floor_points;
+      EXPECT_GT(m->getContactPoint(k).getDistance(), m->getContactProcessingThreshold());
+    }
+  }
+  EXPECT_GT(floor_points, 0);  // kept by Bullet (3 after 0.1 s here; 4 in the office), or the test could not tell
 }
 
 TEST(RobotBody, StartsParkedWithClosedLoops) {
