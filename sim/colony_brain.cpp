@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "controller/herbert_wiring.hpp"
+#include "controller/sensor_wires.hpp"
 
 namespace herbert {
 
@@ -29,6 +30,18 @@ ColonyBrain::ColonyBrain(const scenario::ControllerDef& def, std::mt19937_64 boa
     }
     it->windows.push_back(f.when);
   }
+  // Whether the LOVPs' reports matter: a module that may run or a node reads them, or line noise
+  // on their wire draws from the stream every noisy wire shares.
+  const controller::WireId can = colony_->wire(controller::sensor::kCanSighting);
+  const auto reads = [can](const std::vector<controller::WireId>& inputs) {
+    return std::find(inputs.begin(), inputs.end(), can) != inputs.end();
+  };
+  const controller::CompiledWiring& wiring = colony_->wiring();
+  reads_can_sightings_ =
+      std::any_of(faults.wires.begin(), faults.wires.end(), [&](const auto& f) { return colony_->wire(f.wire) == can; }) ||
+      std::any_of(wiring.nodes.begin(), wiring.nodes.end(), [&](const auto& n) { return reads(n.inputs); }) ||
+      std::any_of(wiring.modules.begin(), wiring.modules.end(),
+                  [&](const auto& m) { return reads(m.inputs) && colony_->boardRunning(m.board); });
   // The resource each drive wire commands; a split bundle's halves say which half.
   for (const auto& drive : colony_->wiring().drives) {
     const std::string resource(controller::toString(drive.resource));

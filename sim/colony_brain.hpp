@@ -31,6 +31,10 @@ class ColonyBrain {
               const controller::StriperCalibration& striper, const scenario::FaultsDef& faults = {},
               std::mt19937_64 fault_wires = {});
 
+  /// Whether the can reports of the striper's lines can change anything: some module that reads
+  /// them is on a board that runs (the scenario's switches; a fault only stops a board for a
+  /// while), or their wire carries noise. Otherwise striperLine() may go uncalled.
+  bool readsCanSightings() const { return reads_can_sightings_; }
   /// One striper line, as the striper images it; its can report goes out with the next tick.
   void striperLine(const vision::DisparityLine& line);
   /// Advances the colony to `time_s` with every reading sampled since the last tick.
@@ -70,6 +74,7 @@ class ColonyBrain {
   std::vector<InCharge> in_charge_;
   std::vector<std::string> active_;
   bool changed_ = false;
+  bool reads_can_sightings_ = true;
 };
 
 }  // namespace herbert

@@ -121,7 +121,8 @@ void playScript(const std::vector<scenario::ScriptStep>& script, std::size_t& ne
 }
 
 TrialResult runTrial(const ScenarioDef& scenario, std::uint64_t seed, const TrialHooks& hooks) {
-  TrialLoop loop(scenario, seed);
+  // A video shows the LOVPs' report whether or not the colony reads it.
+  TrialLoop loop(scenario, seed, hooks.observer ? TrialLoop::Striper::Always : TrialLoop::Striper::ForTheColony);
   Simulation& sim = loop.sim();
   TrialResult result;
   result.scenario = scenario.name;

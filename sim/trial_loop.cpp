@@ -47,6 +47,9 @@ TrialLoop::TrialLoop(const scenario::ScenarioDef& scenario, std::uint64_t seed, 
   if (colony)
     brain_.emplace(scenario.controller, stream(seed, "board_clocks"), sensors::calibrateWorkspace(sim_, *striper_),
                    scenario.faults, stream(seed, "fault_wires"));
+  // A colony that cannot act on what the striper sees (Seek switched off) does without its
+  // sweeps, which are most of a tick's cost; its outcome is the same.
+  deflecting_ = striper_ && (striper == Striper::Always || (brain_ && brain_->readsCanSightings()));
   returnFreedHeap();
 }
 
@@ -61,7 +64,7 @@ std::optional<std::string> TrialLoop::step() {
   if (auto bad = sim_.health()) return bad;
   ++steps_;
   if (stages_ >= Stages::Sensors) sensors_.update(clock_, steps_, sim_);  // the world as the step left it
-  if (striper_ && stages_ == Stages::Everything) {
+  if (deflecting_ && stages_ == Stages::Everything) {
     while (striper_->nextDeflectionTime() <= sim_.time_s() + 0.5 * sim_.step_s()) {
       const vision::DisparityLine line = striper_->deflect(sim_);
       if (brain_) {

@@ -27,8 +27,9 @@ namespace herbert {
 
 class TrialLoop {
  public:
-  /// When the light-striper runs: only for the colony's vision (a script does not look), or
-  /// always (pictures and `herbert sense`: a scripted robot's striper sees without acting).
+  /// When the light-striper sweeps: only for the colony's vision, when something in the colony
+  /// reads its reports (ColonyBrain::readsCanSightings; a script does not look), or always
+  /// (pictures, videos and `herbert sense`: a striper that sees without anyone acting on it).
   enum class Striper { ForTheColony, Always };
 
   /// How much of the tick step() runs, each stage adding to the one before (`herbert bench`
@@ -55,7 +56,7 @@ class TrialLoop {
   Scheduler& clock() { return clock_; }
   sensors::SensorSet& sensors() { return sensors_; }
   const std::optional<ColonyBrain>& brain() const { return brain_; }
-  /// The striper, if it runs.
+  /// The striper, if the trial has one (it may not sweep: Striper).
   sensors::LightStriper* striper() { return striper_.get(); }
   /// The LOVP chain's report on the last complete sweep, and its lines (figures 4-9 to 4-11).
   const std::optional<vision::CanReport>& lastCan() const;
@@ -70,6 +71,7 @@ class TrialLoop {
   Scheduler clock_;
   sensors::SensorSet sensors_;
   std::unique_ptr<sensors::LightStriper> striper_;
+  bool deflecting_ = false;  ///< whether step() sweeps the striper
   std::optional<ColonyBrain> brain_;
   Stages stages_;
   vision::LovpChain lovp_;  ///< the scripted robot's; the colony's own is in its sensor adapter

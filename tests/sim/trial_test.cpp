@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/trial.hpp"
+#include "sim/trial_loop.hpp"
 #include "sim_fixtures.hpp"
 
 namespace herbert {
@@ -37,6 +38,50 @@ TEST(Trial, RunsAtTheScenarioPhysicsRate) {
   const TrialResult r = runTrial(scenario, 1);
   EXPECT_EQ(r.steps, 480);  // 1 s at 480 Hz
   EXPECT_NEAR(r.sim_time_s, 1.0, 1e-12);
+}
+
+/// Counts the steps after which the LOVPs had a report; watches nothing else.
+struct CanReportCounter : TrialObserver {
+  int with_report = 0;
+  void begin(const Simulation&) override {}
+  void afterStep(const Simulation&, const LoopView& view) override { with_report += view.last_can.has_value(); }
+};
+
+/// The who-is-in-charge rows as text, to compare two runs.
+struct ControlText : ControlSink {
+  std::string text;
+  void row(const ControlRow& row) override {
+    text += std::to_string(row.time_s);
+    for (const InCharge& c : row.in_charge) text += " " + c.wire + "=" + c.module;
+    for (const std::string& a : row.active) text += " " + a;
+    text += "\n";
+  }
+};
+
+// The Swivel experiment switches Seek off, so no module that runs reads the LOVPs' reports: the
+// colony's trial makes no striper sweep, and its trace digest and control rows are those of the
+// same trial sweeping as a video does (the LOVPs reported after 1.1 s there: expected at least
+// one step with a report). The office colony, Seek on, sweeps.
+TEST(Trial, AColonyThatCannotSeeCansDoesWithoutTheStriper) {
+  auto swivel = scenario::loadScenario(test::sourcePath("scenarios/experiments/swivel.yaml"));
+  swivel.duration_s = 20.0;  // ENGARDE and DESCEND have moved the arm by then
+  {
+    TrialLoop loop(swivel, swivel.seed);
+    loop.runTo(3.0);
+    EXPECT_FALSE(loop.striper()->lastSweep().has_value());
+  }
+  ControlText alone_control, watched_control;
+  CanReportCounter counter;
+  const TrialResult alone = runTrial(swivel, swivel.seed, {.control = &alone_control});
+  const TrialResult watched = runTrial(swivel, swivel.seed, {.control = &watched_control, .observer = &counter});
+  EXPECT_EQ(alone.trace_digest, watched.trace_digest);
+  EXPECT_EQ(alone_control.text, watched_control.text);
+  EXPECT_GT(counter.with_report, 0);
+
+  const auto office = scenario::loadScenario(test::sourcePath("scenarios/office.yaml"));
+  TrialLoop loop(office, office.seed);
+  loop.runTo(1.2);
+  EXPECT_TRUE(loop.striper()->lastSweep().has_value());
 }
 
 }  // namespace
