@@ -37,6 +37,31 @@ double filterTransmission(const StriperDef& d, double angle_rad) {
 /// at 1 does not).
 double diffuseShare(double specularity) { return 1 - std::pow(specularity, 8); }
 
+/// A lamp's glare below this is left out of a pixel's sum (chosen): a sum that matters is 1 or
+/// more, whose double cannot hold a part below 1e-16 of it, so the result is the same.
+constexpr double kNegligibleGlare = 1e-30;
+
+/// The first glare test's slack on the squared least lobe: float rounding (about 1e-6 of the
+/// cosines) must never fail a pixel the exact double test passes.
+constexpr float kLobeSlack = 1e-3f;
+
+/// Whether some lamp might lie within `least` (a cosine) of the eye's direction mirrored in the
+/// surface at `x` with normal `n`: (m.L)^2 >= least^2 |L|^2 with m.L > 0, in float and with
+/// kLobeSlack, so it holds wherever the exact test does (which also asks n.L > 0).
+bool mayGlare(const Eigen::Vector3f& x, const Eigen::Vector3f& n, const Eigen::Vector3f& eye, const std::vector<float>& lx,
+              const std::vector<float>& ly, const std::vector<float>& lz, double least) {
+  const Eigen::Vector3f e = (eye - x).normalized();
+  const Eigen::Vector3f m = 2 * n.dot(e) * n - e;
+  const float least2 = static_cast<float>(least * least) * (1 - kLobeSlack);
+  int any = 0;
+  for (std::size_t k = 0; k < lx.size(); ++k) {
+    const float dx = lx[k] - x.x(), dy = ly[k] - x.y(), dz = lz[k] - x.z();
+    const float ml = m.x() * dx + m.y() * dy + m.z() * dz;
+    any |= static_cast<int>(ml > 0) & static_cast<int>(ml * ml >= least2 * (dx * dx + dy * dy + dz * dz));
+  }
+  return any != 0;
+}
+
 }  // namespace
 
 struct LightStriper::Views {
@@ -237,16 +262,30 @@ void LightStriper::renderViews(const Simulation& sim) {
   double lamps_intensity = 0;
   for (const world::LightDef& lamp : lights) lamps_intensity += lamp.intensity;
   const double filter_max = v.filter.empty() ? 0.0 : *std::max_element(v.filter.begin(), v.filter.end());
-  std::vector<double> min_lobe;
+  std::vector<double> min_lobe, negligible_lobe;
+  double brightest_lamp = 0;
+  for (const world::LightDef& lamp : lights) brightest_lamp = std::max(brightest_lamp, lamp.intensity);
   for (double m : mirrored) {
     const double most = m * filter_max * lamps_intensity;
     min_lobe.push_back(most > 0 ? std::pow((1 - 1e-6) / most, 1 / def_.highlight_shininess) : 2.0);
+    // Below this lobe a lamp adds under kNegligibleGlare: nothing to a sum that can reach 1.
+    const double one = m * filter_max * brightest_lamp;
+    negligible_lobe.push_back(one > 0 ? std::pow(kNegligibleGlare / one, 1 / def_.highlight_shininess) : 2.0);
   }
   // Every instance's pose, inverted once, in float: the rendered point in its object's frame.
   v.to_local.resize(scene.instances.size());
   for (std::size_t k = 0; k < scene.instances.size(); ++k) v.to_local[k] = v.rendered_poses[k].inverse().cast<float>();
   v.glare.assign(n, 0);
   std::vector<double> lobes(lights.size());
+  // The lamps in float, for a first test of every pixel that 4-wide vector code makes cheap; it
+  // passes wherever the exact test below does (kLobeSlack), so the decisions stay the same.
+  std::vector<float> lamp_x, lamp_y, lamp_z;
+  for (const world::LightDef& lamp : lights) {
+    lamp_x.push_back(static_cast<float>(lamp.at_m.x()));
+    lamp_y.push_back(static_cast<float>(lamp.at_m.y()));
+    lamp_z.push_back(static_cast<float>(lamp.at_m.z()));
+  }
+  const Eigen::Vector3f eye_f = eye.cast<float>();
   // The frame is row-major and the views column-major (a scan line a column): blocks of
   // kTile columns read the frame in runs and keep the columns they write in cache.
   constexpr int kTile = 16;
@@ -267,6 +306,7 @@ void LightStriper::renderViews(const Simulation& sim) {
         // A lobe is at most 1: where a material's least lobe to glare is above that, no lamp
         // can make a highlight on it.
         if (min_lobe[material] > 1) continue;
+        if (!mayGlare(f.position_m[src], f.normal[src], eye_f, lamp_x, lamp_y, lamp_z, min_lobe[material])) continue;
         const Eigen::Vector3d x = f.position_m[src].cast<double>(), normal = f.normal[src].cast<double>();
         const Eigen::Vector3d to_eye = (eye - x).normalized();
         // A lamp mirrored toward the camera (in units of the detection threshold). The lobe of
@@ -284,9 +324,11 @@ void LightStriper::renderViews(const Simulation& sim) {
         }
         if (!any) continue;  // no highlight can reach 1
         double g = 0;
-        for (std::size_t k = 0; k < lights.size(); ++k)
-          if (lobes[k] > 0)
-            g += lights[k].intensity * std::pow(lobes[k] / (lights[k].at_m - x).norm(), def_.highlight_shininess);
+        for (std::size_t k = 0; k < lights.size(); ++k) {
+          if (lobes[k] <= 0) continue;
+          const double lobe = lobes[k] / (lights[k].at_m - x).norm();
+          if (lobe > negligible_lobe[material]) g += lights[k].intensity * std::pow(lobe, def_.highlight_shininess);
+        }
         v.glare[i] = static_cast<float>(mirrored[material] * g * v.filter[i]);
       }
     }
