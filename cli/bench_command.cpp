@@ -129,8 +129,9 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& options) {
   bench->footer(
       "Four fresh trials of the same scenario and seed, each stepped for the simulated seconds asked: physics alone "
       "(commands held at their defaults), + every sensor but the striper, + the controller, + the striper (what "
-      "`herbert run` does); each is run --repeats times and its fastest run reported. A scripted scenario has no striper (as in "
-      "`herbert run`): its last two stages are the same. Start-up is the time to build one trial (world, robot, striper GL context, colony). "
+      "`herbert run` does); each is run --repeats times and its fastest run reported. A scripted scenario, or a colony that cannot act "
+      "on what the striper sees (Seek switched off), does without its sweeps (as in `herbert run`): its last two stages "
+      "are the same. Start-up is the time to build one trial (world, robot, striper GL context, colony). "
       "The process is pinned to one CPU. With --throughput the batches run as child processes, unpinned, into a temporary "
       "directory, each timed from start to exit (start-up, every trial and the database included); rounds alternate "
       "--jobs 1 and --jobs 2. Exit status: 0 measured, 2 bad input or usage, 1 internal error.");
