@@ -85,9 +85,9 @@ materials:
     specularity: 0.25
     colour: [0.72, 0.70, 0.66]
     friction: 0.6
-  - name: dark_wood          # dark, glossy table tops: little diffuse red (chosen 0.08), so they rarely return a stripe (4.2)
+  - name: dark_wood          # dark, glossy table tops: little diffuse red (chosen 0.06), so they rarely return a stripe (4.2)
     ir_albedo: 0.30
-    laser_reflectance: 0.08
+    laser_reflectance: 0.06
     specularity: 0.35
     colour: [0.33, 0.20, 0.11]
     friction: 0.45

@@ -22,7 +22,7 @@ world::WorldDef striperWorld() {
   world::WorldDef w = emptyWorld();
   w.materials = {material("tile", 0.50, 0.25, {0.72, 0.70, 0.66}),
                  material("white_paper", 0.80, 0.05, {0.93, 0.92, 0.88}),
-                 material("dark_wood", 0.08, 0.35, {0.33, 0.20, 0.11}),
+                 material("dark_wood", 0.06, 0.35, {0.33, 0.20, 0.11}),
                  material("aluminium", 0.85, 0.85, {0.82, 0.83, 0.86}),
                  material("black_plastic", 0.05, 0.30, {0.04, 0.04, 0.05}),
                  material("mirror", 0.85, 1.00, {0.9, 0.9, 0.95}),

@@ -11,7 +11,7 @@ materials:
      friction: 0.5}
   - {name: tile, ir_albedo: 0.55, laser_reflectance: 0.50, specularity: 0.25, colour: [0.72, 0.70, 0.66],
      friction: 0.6}
-  - {name: dark_wood, ir_albedo: 0.30, laser_reflectance: 0.08, specularity: 0.35, colour: [0.33, 0.20, 0.11],
+  - {name: dark_wood, ir_albedo: 0.30, laser_reflectance: 0.06, specularity: 0.35, colour: [0.33, 0.20, 0.11],
      friction: 0.45}
   - {name: red_cloth, ir_albedo: 0.60, laser_reflectance: 0.70, specularity: 0.05, colour: [0.60, 0.12, 0.10],
      friction: 0.6}
