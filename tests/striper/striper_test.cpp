@@ -57,13 +57,13 @@ int readingsOf(const sensors::StriperSweep& sweep, int instance) {
 // grows with the can's, and lies within 0.1 m of its near foot's (chosen: the bottom line's sheet
 // meets the can up to a deflection, 1.9 degrees, above its foot). Deterministic: no odds.
 //
-// 95% (34 of 35) asserted, as the issue asks; measured 35. Denser grids (the log prints every
-// placement) miss only at the edges of the range: at 1.8 m, where the can is 1.9 deflections
-// tall, when the sheet misses its foot and it has one line; at 0.5 m when the bench top's
-// returns just behind the can meet its right side (figure 4-7: nothing isolates the lit side),
-// so the sides end more than kCoterminationRows apart. 14 x 15 placements: 208 of 210; 9 x 13:
-// 112 of 117. (With the benches' dark wood returning 0.08 of the red: 34 of 35, 203 of 210 and
-// 108 of 117; with 0.20, before the LOVPs kept a can's foot: 31 of 35.)
+// 95% (34 of 35) asserted, as the issue asks; measured 35. Denser grids miss only far off, near
+// the heading, where the can (1.9 deflections tall at 1.8 m) has one line when the sheet misses
+// its foot: 14 x 15 placements, 208 of 210 (both at 1.8 m); 9 x 13, 112 of 117 (four at 1.8 m,
+// one at 1.64 m). With the benches' dark wood returning 0.08 of the red, not 0.06, a third of
+// the 0.5 m bearings missed too: the bench top's returns just behind the can met its right side
+// (figure 4-7: nothing isolates the lit side), so the sides ended more than kCoterminationRows
+// apart (34 of 35, 203 of 210, 108 of 117).
 TEST(StriperCanFinding, CanOnBenchIsReportedAcrossTheCoverage) {
   constexpr double kCanRadius = 0.033;
   const double ranges[] = {0.5, 0.825, 1.15, 1.475, 1.8};
