@@ -277,8 +277,8 @@ void LightStriper::renderViews(const Simulation& sim) {
   for (std::size_t k = 0; k < scene.instances.size(); ++k) v.to_local[k] = v.rendered_poses[k].inverse().cast<float>();
   v.glare.assign(n, 0);
   std::vector<double> lobes(lights.size());
-  // The lamps in float, for a first test of every pixel that 4-wide vector code makes cheap; it
-  // passes wherever the exact test below does (kLobeSlack), so the decisions stay the same.
+  // The lamps in float, for a cheap first test of every pixel (float, no branches); it passes
+  // wherever the exact test below does (kLobeSlack), so the decisions stay the same.
   std::vector<float> lamp_x, lamp_y, lamp_z;
   for (const world::LightDef& lamp : lights) {
     lamp_x.push_back(static_cast<float>(lamp.at_m.x()));
