@@ -1,8 +1,11 @@
 #include "sensors/ir_beam.hpp"
 
+#include <BulletCollision/BroadphaseCollision/btBroadphaseInterface.h>
 #include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
+#include <LinearMath/btAabbUtil2.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -29,15 +32,53 @@ struct WorldOnlyRay : btCollisionWorld::ClosestRayResultCallback {
   }
 };
 
+/// The world objects whose bounds meet a box: one broadphase query stands in for the
+/// traversal each of a beam's rays would make.
+struct Candidates : btBroadphaseAabbCallback {
+  std::vector<const btCollisionObject*> objects;
+  bool process(const btBroadphaseProxy* proxy) override {
+    objects.push_back(static_cast<const btCollisionObject*>(proxy->m_clientObject));
+    return true;
+  }
+};
+
+/// The closest hit of the segment among `candidates` (which must hold every object whose
+/// bounds it meets): what castWorldRay finds, each object tested as btCollisionWorld::rayTest
+/// tests it.
+std::optional<RayHit> castAmong(const std::vector<const btCollisionObject*>& candidates, const Eigen::Vector3d& from,
+                                const Eigen::Vector3d& to) {
+  const btVector3 a = toBt(from), b = toBt(to);
+  WorldOnlyRay ray(a, b);
+  ray.m_collisionFilterGroup = kGroupRobot;
+  ray.m_collisionFilterMask = kGroupStatic | kGroupCan;
+  const btTransform from_t(btMatrix3x3::getIdentity(), a), to_t(btMatrix3x3::getIdentity(), b);
+  for (const btCollisionObject* object : candidates) {
+    const btBroadphaseProxy* proxy = object->getBroadphaseHandle();
+    if (!ray.needsCollision(const_cast<btBroadphaseProxy*>(proxy))) continue;
+    btScalar enter = 1;
+    btVector3 normal;
+    if (!btRayAabb(a, b, proxy->m_aabbMin, proxy->m_aabbMax, enter, normal)) continue;
+    btCollisionWorld::rayTestSingle(from_t, to_t, const_cast<btCollisionObject*>(object), object->getCollisionShape(),
+                                    object->getWorldTransform(), ray);
+  }
+  if (!ray.hasHit()) return std::nullopt;
+  RayHit hit;
+  hit.fraction = ray.m_closestHitFraction;
+  hit.normal = toEigen(ray.m_hitNormalWorld).normalized();
+  hit.material = world::BuiltWorld::materialOf(*ray.m_collisionObject);
+  return hit;
+}
+
 /// A unit vector perpendicular to `axis`.
 Eigen::Vector3d perpendicular(const Eigen::Vector3d& axis) {
   const Eigen::Vector3d other = std::abs(axis.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
   return axis.cross(other).normalized();
 }
 
-double reflection(const btCollisionWorld& world, const std::vector<world::Material>& materials, const IrBeamDef& def,
-                  const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double& distance_m) {
-  const auto hit = castWorldRay(world, origin, origin + def.max_range_m * direction);
+double reflection(const std::vector<const btCollisionObject*>& candidates, const std::vector<world::Material>& materials,
+                  const IrBeamDef& def, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                  double& distance_m) {
+  const auto hit = castAmong(candidates, origin, origin + def.max_range_m * direction);
   if (!hit || hit->material >= static_cast<int>(materials.size())) return 0.0;
   distance_m = std::max(hit->fraction * def.max_range_m, 1e-3);
   const double incidence = std::acos(std::clamp(std::abs(hit->normal.dot(direction)), 0.0, 1.0));
@@ -93,19 +134,28 @@ IrEcho castIrBeam(const btCollisionWorld& world, const std::vector<world::Materi
                   const std::vector<world::LightDef>& lights, const IrBeamDef& def, const Eigen::Vector3d& origin,
                   const Eigen::Vector3d& axis) {
   IrEcho echo;
+  const Eigen::Vector3d u = perpendicular(axis), v = axis.cross(u);
+  std::array<Eigen::Vector3d, kRimRays> rim_directions;
+  Eigen::AlignedBox3d bounds(origin);
+  bounds.extend(origin + def.max_range_m * axis);
+  for (int k = 0; k < kRimRays; ++k) {
+    const double phi = 2.0 * std::numbers::pi * k / kRimRays;
+    rim_directions[static_cast<std::size_t>(k)] = (std::cos(def.half_angle_rad) * axis +
+                                                   std::sin(def.half_angle_rad) * (std::cos(phi) * u + std::sin(phi) * v))
+                                                      .normalized();
+    bounds.extend(origin + def.max_range_m * rim_directions[static_cast<std::size_t>(k)]);
+  }
+  Candidates candidates;
+  // aabbTest only reads the tree, but Bullet declares it non-const.
+  const_cast<btBroadphaseInterface*>(world.getBroadphase())->aabbTest(toBt(bounds.min()), toBt(bounds.max()), candidates);
   double best = 0.0;
   double distance = 0.0;
-  if (const double centre = reflection(world, materials, def, origin, axis, distance); centre > 0.0) {
+  if (const double centre = reflection(candidates.objects, materials, def, origin, axis, distance); centre > 0.0) {
     best = centre;
     echo.distance_m = distance;
   }
-  const Eigen::Vector3d u = perpendicular(axis), v = axis.cross(u);
-  for (int k = 0; k < kRimRays; ++k) {
-    const double phi = 2.0 * std::numbers::pi * k / kRimRays;
-    const Eigen::Vector3d dir = (std::cos(def.half_angle_rad) * axis +
-                                 std::sin(def.half_angle_rad) * (std::cos(phi) * u + std::sin(phi) * v))
-                                    .normalized();
-    if (const double rim = kRimWeight * reflection(world, materials, def, origin, dir, distance); rim > best) {
+  for (const Eigen::Vector3d& dir : rim_directions) {
+    if (const double rim = kRimWeight * reflection(candidates.objects, materials, def, origin, dir, distance); rim > best) {
       best = rim;
       echo.distance_m = distance;
     }
