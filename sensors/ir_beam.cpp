@@ -23,12 +23,25 @@ constexpr int kRimRays = 6;
 /// profile, half power at its edge).
 constexpr double kRimWeight = 0.5;
 
-/// The closest hit among the world's own objects only.
+/// The closest hit among the world's own objects only. The world's objects collide only with
+/// the groups of sim/collision_groups.hpp: the ray looks from the robot's side, at statics and
+/// cans.
 struct WorldOnlyRay : btCollisionWorld::ClosestRayResultCallback {
-  using ClosestRayResultCallback::ClosestRayResultCallback;
+  WorldOnlyRay(const btVector3& from, const btVector3& to) : ClosestRayResultCallback(from, to) {
+    m_collisionFilterGroup = kGroupRobot;
+    m_collisionFilterMask = kGroupStatic | kGroupCan;
+  }
   bool needsCollision(btBroadphaseProxy* proxy) const override {
     const auto* object = static_cast<const btCollisionObject*>(proxy->m_clientObject);
     return world::BuiltWorld::materialOf(*object) >= 0 && ClosestRayResultCallback::needsCollision(proxy);
+  }
+  std::optional<RayHit> result() const {
+    if (!hasHit()) return std::nullopt;
+    RayHit hit;
+    hit.fraction = m_closestHitFraction;
+    hit.normal = toEigen(m_hitNormalWorld).normalized();
+    hit.material = world::BuiltWorld::materialOf(*m_collisionObject);
+    return hit;
   }
 };
 
@@ -49,8 +62,6 @@ std::optional<RayHit> castAmong(const std::vector<const btCollisionObject*>& can
                                 const Eigen::Vector3d& to) {
   const btVector3 a = toBt(from), b = toBt(to);
   WorldOnlyRay ray(a, b);
-  ray.m_collisionFilterGroup = kGroupRobot;
-  ray.m_collisionFilterMask = kGroupStatic | kGroupCan;
   const btTransform from_t(btMatrix3x3::getIdentity(), a), to_t(btMatrix3x3::getIdentity(), b);
   for (const btCollisionObject* object : candidates) {
     const btBroadphaseProxy* proxy = object->getBroadphaseHandle();
@@ -61,12 +72,7 @@ std::optional<RayHit> castAmong(const std::vector<const btCollisionObject*>& can
     btCollisionWorld::rayTestSingle(from_t, to_t, const_cast<btCollisionObject*>(object), object->getCollisionShape(),
                                     object->getWorldTransform(), ray);
   }
-  if (!ray.hasHit()) return std::nullopt;
-  RayHit hit;
-  hit.fraction = ray.m_closestHitFraction;
-  hit.normal = toEigen(ray.m_hitNormalWorld).normalized();
-  hit.material = world::BuiltWorld::materialOf(*ray.m_collisionObject);
-  return hit;
+  return ray.result();
 }
 
 /// A unit vector perpendicular to `axis`.
@@ -117,17 +123,8 @@ std::optional<RayHit> castWorldRay(const btCollisionWorld& world, const Eigen::V
                                    const Eigen::Vector3d& to) {
   const btVector3 a = toBt(from), b = toBt(to);
   WorldOnlyRay ray(a, b);
-  // The world's objects collide only with the groups of sim/collision_groups.hpp: the ray
-  // looks from the robot's side, at statics and cans.
-  ray.m_collisionFilterGroup = kGroupRobot;
-  ray.m_collisionFilterMask = kGroupStatic | kGroupCan;
   world.rayTest(a, b, ray);
-  if (!ray.hasHit()) return std::nullopt;
-  RayHit hit;
-  hit.fraction = ray.m_closestHitFraction;
-  hit.normal = toEigen(ray.m_hitNormalWorld).normalized();
-  hit.material = world::BuiltWorld::materialOf(*ray.m_collisionObject);
-  return hit;
+  return ray.result();
 }
 
 IrEcho castIrBeam(const btCollisionWorld& world, const std::vector<world::Material>& materials,
