@@ -259,12 +259,13 @@ void LightStriper::renderViews(const Simulation& sim) {
   // lamps' intensities) x (its best lobe)^shininess, so below a per-material lobe no lamp can
   // make a highlight and the costly powers are skipped (the same decisions, a fifth of a moving
   // office sweep's time saved); 1e-6 of margin keeps float rounding out of it.
-  double lamps_intensity = 0;
-  for (const world::LightDef& lamp : lights) lamps_intensity += lamp.intensity;
+  double lamps_intensity = 0, brightest_lamp = 0;
+  for (const world::LightDef& lamp : lights) {
+    lamps_intensity += lamp.intensity;
+    brightest_lamp = std::max(brightest_lamp, lamp.intensity);
+  }
   const double filter_max = v.filter.empty() ? 0.0 : *std::max_element(v.filter.begin(), v.filter.end());
   std::vector<double> min_lobe, negligible_lobe;
-  double brightest_lamp = 0;
-  for (const world::LightDef& lamp : lights) brightest_lamp = std::max(brightest_lamp, lamp.intensity);
   for (double m : mirrored) {
     const double most = m * filter_max * lamps_intensity;
     min_lobe.push_back(most > 0 ? std::pow((1 - 1e-6) / most, 1 / def_.highlight_shininess) : 2.0);

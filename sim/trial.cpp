@@ -121,8 +121,9 @@ void playScript(const std::vector<scenario::ScriptStep>& script, std::size_t& ne
 }
 
 TrialResult runTrial(const ScenarioDef& scenario, std::uint64_t seed, const TrialHooks& hooks) {
-  // A video shows the LOVPs' report whether or not the colony reads it.
-  TrialLoop loop(scenario, seed, hooks.observer ? TrialLoop::Striper::Always : TrialLoop::Striper::ForTheColony);
+  // A filmed colony shows the LOVPs' report whether or not it reads it; a script never had one.
+  const bool filmed_colony = hooks.observer && scenario.controller.kind == scenario::ControllerKind::Colony;
+  TrialLoop loop(scenario, seed, filmed_colony ? TrialLoop::Striper::Always : TrialLoop::Striper::ForTheColony);
   Simulation& sim = loop.sim();
   TrialResult result;
   result.scenario = scenario.name;
