@@ -20,11 +20,12 @@ TransferFunction translate(BaseDrive drive) {
   return [drive](const InputPorts&, OutputPorts& out) { out.send("translate", drive); };
 }
 
-/// A predicate on the cleaned IR map, false without a valid ir_rings packet.
+/// A predicate on the IR map that `read` gives (ring or mergedRing), false without a valid
+/// ir_rings packet.
 template <class F>
-Predicate onMap(F test) {
-  return [test](const InputPorts& in) {
-    const std::optional<ir_map::Map> map = ring(in);
+Predicate onMap(F test, std::optional<ir_map::Map> (*read)(const InputPorts&) = ring) {
+  return [test, read](const InputPorts& in) {
+    const std::optional<ir_map::Map> map = read(in);
     return map && test(*map);
   };
 }
@@ -104,7 +105,7 @@ ModuleDef limbo() {
           .board = "thigmo",
           .inputs = {std::string(s::kIrRings)},
           .outputs = {translatePort()},
-          .applicable = onMap([](ir_map::Map map) { return !ir_map::anyWithin(map, 3); }),
+          .applicable = onMap([](ir_map::Map map) { return !ir_map::anyWithin(map, 3); }, mergedRing),
           .transfer = translate(BaseDrive::Hold)};
 }
 
@@ -115,7 +116,7 @@ ModuleDef retrace() {
           .board = "thigmo",
           .inputs = {std::string(s::kIrRings)},
           .outputs = {translatePort()},
-          .mode = ModeMemoryDef{.initiation = onMap([](ir_map::Map map) { return map == 0; }),
+          .mode = ModeMemoryDef{.initiation = onMap([](ir_map::Map map) { return map == 0; }, mergedRing),
                                 .monostable_ns = kRetrace_ns,
                                 .trigger = Trigger::RisingEdge},
           .transfer = translate(BaseDrive::Decrease)};
@@ -128,9 +129,9 @@ ModuleDef hug() {
           .board = "thigmo",
           .inputs = {std::string(s::kIrRings)},
           .outputs = {rotatePort()},
-          .applicable = onMap([](ir_map::Map map) { return !ir_map::anyWithin(map, 2) && ir_map::hug(map); }),
+          .applicable = onMap([](ir_map::Map map) { return !ir_map::anyWithin(map, 2) && ir_map::hug(map); }, mergedRing),
           .transfer = [](const InputPorts& in, OutputPorts& out) {
-            out.send("rotate", *ir_map::hug(*ring(in)));
+            out.send("rotate", *ir_map::hug(*mergedRing(in)));
           }};
 }
 

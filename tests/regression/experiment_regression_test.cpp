@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "batch/wilson_interval.hpp"
 #include "tests/batch/batch_cli.hpp"
@@ -20,9 +21,13 @@ using test_support::ScratchDir;
 using test_support::tableRows;
 
 /// Runs `trials` seeded trials of `scenario` into `out` and counts the successes. No trial may
-/// crash or diverge: a failure is the robot's, never the simulator's.
-std::int64_t successesOf(const std::string& scenario, int trials, const std::filesystem::path& out) {
-  const auto run = runHerbert({"batch", scenario, "--trials", std::to_string(trials), "--jobs", "2", "--out", out.string()});
+/// crash or diverge: a failure is the robot's, never the simulator's. `extra` goes on the
+/// batch's command line.
+std::int64_t successesOf(const std::string& scenario, int trials, const std::filesystem::path& out,
+                         const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args{"batch", scenario, "--trials", std::to_string(trials), "--jobs", "2", "--out", out.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto run = runHerbert(args);
   EXPECT_EQ(run.status, 0) << run.err;
   const auto db = out / "results.sqlite";
   EXPECT_EQ(tableRows(db, "SELECT count(*) FROM trials WHERE outcome IN ('crashed', 'wall_limit', 'physics_error')").at(0),
@@ -62,6 +67,33 @@ TEST(Regression, CenteringPutsTheCanInTheGrabZoneInSevenOfTenTrials) {
   constexpr int kTrials = 10;
   const ScratchDir dir;
   const std::int64_t successes = successesOf("scenarios/experiments/centering.yaml", kTrials, dir / "centering");
+  RecordProperty("successes", std::to_string(successes) + " of " + std::to_string(kTrials));
+  expectReportRateWithin(kReportRate, successes, kTrials);
+}
+
+// Report 5.4, figure 5-15: 5 runs round the course, "near-identical" paths, no box hit. The
+// scenario fails a trial at its first touch, so 5 successes are 5 runs without a collision; the
+// paths' spread is the scenario's stated 0.3 m (the report gives no number), as `herbert report`
+// measures it from the kept traces.
+TEST(Regression, WallFollowingGoesRoundTheCourseFiveTimesInFiveWithoutATouch) {
+  constexpr int kTrials = 5;
+  const ScratchDir dir;
+  const std::int64_t successes =
+      successesOf("scenarios/experiments/wall-following.yaml", kTrials, dir / "wall", {"--keep-traces"});
+  EXPECT_EQ(successes, kTrials);
+  const auto md = runHerbert({"report", (dir / "wall").string()});
+  ASSERT_EQ(md.status, 0) << md.err;
+  EXPECT_NE(md.out.find("m of each other (stated 0.300 m): within\n"), std::string::npos) << md.out;
+}
+
+// Report 5.4, figure 5-16: through the 26" door on 4 of 5 runs, never grazing the frame (the
+// scenario fails a trial at its first touch). 20 trials rather than the report's 5: the rate
+// then fails this test only when the simulated robot is clearly worse, not on one unlucky seed.
+TEST(Regression, TheBasePassesTheDoorInFourOfFiveRuns) {
+  constexpr double kReportRate = 0.8;
+  constexpr int kTrials = 20;
+  const ScratchDir dir;
+  const std::int64_t successes = successesOf("scenarios/experiments/door.yaml", kTrials, dir / "door");
   RecordProperty("successes", std::to_string(successes) + " of " + std::to_string(kTrials));
   expectReportRateWithin(kReportRate, successes, kTrials);
 }

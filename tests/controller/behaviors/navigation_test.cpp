@@ -120,6 +120,22 @@ TEST_F(Behaviors, HugTurnsTowardTheClosestObjectBehindWhenTheFrontIsEmpty) {
   EXPECT_EQ(said("VEER.rotate", grey), "");
 }
 
+TEST_F(Behaviors, ThigmoSeeksALoneReadingThatAvoidPrunes) {
+  // A wall's end at a convex corner, seen by one sensor: position 12, on the right at the back
+  // edge of the front half. 5.2 prunes uncorroborated readings "for the avoidance behaviors";
+  // Thigmo, which seeks objects out, keeps it: no open zone, so RETRACE does not back up, LIMBO
+  // does not stop, and HUG turns toward it. Pruned, the map would be empty and RETRACE would
+  // back the robot up.
+  const Window lone = hold(ring(bottom({12})), 1 * s);
+  EXPECT_EQ(said("RETRACE.translate", lone), "");
+  EXPECT_EQ(said("LIMBO.translate", lone), "");
+  EXPECT_EQ(said("HUG.rotate", lone), "right");
+  // The same lone reading in the front quadrant (position 15) is pruned for VEER and BLOCK.
+  const Window ahead = hold(ring(bottom({15})), 1 * s);
+  EXPECT_EQ(said("VEER.rotate", ahead), "");
+  EXPECT_EQ(said("BLOCK.translate", ahead), "");
+}
+
 // ---- Strategic (5.3) ------------------------------------------------------------------------
 
 TEST_F(Behaviors, OrientTurnsTowardSouthAtADoorOnTheWayHome) {
