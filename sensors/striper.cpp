@@ -64,10 +64,18 @@ bool mayGlare(const Eigen::Vector3f& x, const Eigen::Vector3f& n, const Eigen::V
 
 }  // namespace
 
-struct LightStriper::Views {
+/// The OpenGL side: its own context, the renderer and the world mirrored into it. Built at the
+/// first render, so that a striper only asked for its geometry (a colony whose Seek level is
+/// off: the workspace calibration alone) costs no context, shader compile or mesh upload.
+struct LightStriper::Gl {
   render::GlContext context;
   render::Renderer renderer{context};
   StriperScene scene;
+
+  Gl(const Simulation& sim, const robot::RobotDescription& robot) : scene(renderer, sim, robot) {}
+};
+
+struct LightStriper::Views {
   render::Camera camera;      ///< the striper's camera, posed at the latest deflection
   render::Camera wide;        ///< the camera widened by the margin, posed at the last render
   render::Camera laser_view;  ///< the laser's depth map camera at the last render
@@ -107,12 +115,10 @@ struct LightStriper::Views {
     bool highlight = false;
   };
   std::vector<Spot> spots;
-
-  Views(const Simulation& sim, const robot::RobotDescription& robot) : scene(renderer, sim, robot) {}
 };
 
 LightStriper::LightStriper(const Simulation& sim, const robot::RobotDescription& robot, const StriperDef& def)
-    : def_(def), views_(std::make_unique<Views>(sim, robot)) {
+    : def_(def), sim_(sim), robot_(robot), views_(std::make_unique<Views>()) {
   Views& v = *views_;
   v.camera.fov_x_rad = def_.fov_across_rad;
   v.camera.fov_y_rad = def_.fov_along_rad;
@@ -143,14 +149,21 @@ LightStriper::LightStriper(const Simulation& sim, const robot::RobotDescription&
 
 // The renderer frees its buffers in whatever context is current: make it this one (a video
 // recorder may have rendered in its own since).
-LightStriper::~LightStriper() { views_->context.makeCurrent(); }
+LightStriper::~LightStriper() {
+  if (gl_) gl_->context.makeCurrent();
+}
 
-const StriperScene& LightStriper::scene() const { return views_->scene; }
+LightStriper::Gl& LightStriper::gl() const {
+  if (!gl_) gl_ = std::make_unique<Gl>(sim_, robot_);
+  return *gl_;
+}
+
+const StriperScene& LightStriper::scene() const { return gl().scene; }
 
 render::Frame LightStriper::cameraView(const Simulation& sim) {
-  Views& v = *views_;
-  v.context.makeCurrent();
-  return v.renderer.render(v.scene.update(sim), cameraNow(sim), render::Passes{true, false, false});
+  Gl& g = gl();
+  g.context.makeCurrent();
+  return g.renderer.render(g.scene.update(sim), cameraNow(sim), render::Passes{true, false, false});
 }
 
 double LightStriper::declination(int row) const {
@@ -205,7 +218,7 @@ bool LightStriper::viewsStale() const {
   // What the camera sees of an object changes when the camera moves relative to that object
   // (its frame): in position (parallax, occlusion) or direction (the field's edges).
   const Views& v = *views_;
-  const auto& instances = v.scene.scene().instances;
+  const auto& instances = gl().scene.scene().instances;
   for (std::size_t i = 0; i < instances.size(); ++i) {
     const Eigen::Isometry3d now = instances[i].pose.inverse() * v.camera.pose, then = v.rendered_camera_in[i];
     if ((now.translation() - then.translation()).norm() > def_.motion_tolerance_m ||
@@ -217,16 +230,17 @@ bool LightStriper::viewsStale() const {
 
 void LightStriper::renderViews(const Simulation& sim) {
   Views& v = *views_;
-  v.context.makeCurrent();
+  Gl& gl_side = gl();
+  gl_side.context.makeCurrent();
   ++renders_;
   views_age_ = 0;
   const Eigen::Isometry3d laser = sim.body().linkFrame("laser_emitter");
   const double mid = def_.top_declination_rad + def_.sweep_span_rad / 2;
   v.laser_view.pose = laser * Eigen::AngleAxisd(mid, Eigen::Vector3d::UnitY());
   v.wide.pose = v.camera.pose;
-  const render::Scene& scene = v.scene.scene();
-  v.renderer.render(scene, v.laser_view, render::Passes{false, true, false}, v.shadow);
-  v.renderer.render(scene, v.wide, render::Passes{false, false, true}, v.geometry);
+  const render::Scene& scene = gl_side.scene.scene();
+  gl_side.renderer.render(scene, v.laser_view, render::Passes{false, true, false}, v.shadow);
+  gl_side.renderer.render(scene, v.wide, render::Passes{false, false, true}, v.geometry);
   const render::Frame& f = v.geometry;
   v.rendered_poses.clear();
   v.rendered_camera_in.clear();
@@ -373,7 +387,7 @@ void LightStriper::renderViews(const Simulation& sim) {
 
 vision::DisparityLine LightStriper::deflect(const Simulation& sim) {
   Views& v = *views_;
-  const render::Scene& scene = v.scene.update(sim);
+  const render::Scene& scene = gl().scene.update(sim);
   v.camera.pose = cameraNow(sim).pose;
   if (viewsStale()) renderViews(sim);
   ++views_age_;

@@ -95,14 +95,21 @@ struct StriperSweep {
 
 class LightStriper {
  public:
-  /// Makes its own OSMesa context and mirrors `sim`'s world (built from `robot`). Throws
-  /// std::runtime_error without OpenGL or a readable mesh.
+  /// Mirrors `sim`'s world (built from `robot`; both must outlive the striper) in its own OSMesa
+  /// context, made at the first render: the geometry (declination, triangulate, pixelOf,
+  /// sheetOnVertical) needs none. That first render throws std::runtime_error without OpenGL
+  /// or a readable mesh.
   LightStriper(const Simulation& sim, const robot::RobotDescription& robot, const StriperDef& def = {});
   ~LightStriper();
   LightStriper(const LightStriper&) = delete;
   LightStriper& operator=(const LightStriper&) = delete;
 
   const StriperDef& def() const { return def_; }
+  /// Makes the context and mirrors the world now, not at the first render: a trial that will
+  /// sweep pays for it, and meets its errors, while it is being built.
+  void openContext() { gl(); }
+  /// Whether the context has been made (tests: a striper used for its geometry alone has none).
+  bool hasContext() const { return gl_ != nullptr; }
   /// Simulated time (s) at which the next deflection is imaged.
   double nextDeflectionTime() const;
   /// Images the next deflection from the simulation as it is now (step it to
@@ -133,7 +140,9 @@ class LightStriper {
   long renders() const { return renders_; }
 
  private:
+  struct Gl;
   struct Views;
+  Gl& gl() const;
   void renderViews(const Simulation& sim);
   render::Camera cameraNow(const Simulation& sim) const;
   /// The unit normal of deflection `row`'s sheet in the world, as the laser is now.
@@ -141,6 +150,9 @@ class LightStriper {
   bool viewsStale() const;
 
   StriperDef def_;
+  const Simulation& sim_;
+  const robot::RobotDescription& robot_;
+  mutable std::unique_ptr<Gl> gl_;  ///< built by gl() at the first render
   std::unique_ptr<Views> views_;
   std::uint32_t sweep_ = 0;
   int row_ = 0;

@@ -48,8 +48,10 @@ TrialLoop::TrialLoop(const scenario::ScenarioDef& scenario, std::uint64_t seed, 
     brain_.emplace(scenario.controller, stream(seed, "board_clocks"), sensors::calibrateWorkspace(sim_, *striper_),
                    scenario.faults, stream(seed, "fault_wires"));
   // A colony that cannot act on what the striper sees (Seek switched off) does without its
-  // sweeps, which are most of a tick's cost; its outcome is the same.
+  // sweeps, which are most of a tick's cost, and without the OpenGL context they render in
+  // (its calibration is geometry alone); its outcome is the same.
   deflecting_ = striper_ && (striper == Striper::Always || (brain_ && brain_->readsCanSightings()));
+  if (deflecting_) striper_->openContext();
   returnFreedHeap();
 }
 

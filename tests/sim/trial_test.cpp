@@ -69,6 +69,7 @@ TEST(Trial, AColonyThatCannotSeeCansDoesWithoutTheStriper) {
     TrialLoop loop(swivel, swivel.seed);
     loop.runTo(3.0);
     EXPECT_FALSE(loop.striper()->lastSweep().has_value());
+    EXPECT_FALSE(loop.striper()->hasContext());  // its workspace calibration needs no rendering
   }
   ControlText alone_control, watched_control;
   CanReportCounter counter;
@@ -80,6 +81,7 @@ TEST(Trial, AColonyThatCannotSeeCansDoesWithoutTheStriper) {
 
   const auto office = scenario::loadScenario(test::sourcePath("scenarios/office.yaml"));
   TrialLoop loop(office, office.seed);
+  EXPECT_TRUE(loop.striper()->hasContext());  // made with the trial, not at its first sweep
   loop.runTo(1.2);
   EXPECT_TRUE(loop.striper()->lastSweep().has_value());
 }

@@ -46,6 +46,7 @@ Run run(const world::WorldDef& w, double seconds, bool striper_on, body::BaseDri
   if (striper_on) {
     const auto t0 = Clock::now();
     striper = std::make_unique<sensors::LightStriper>(*rig.sim, test::herbertUrdf());
+    striper->openContext();
     out.construction_s = std::chrono::duration<double>(Clock::now() - t0).count();
   }
   vision::LovpChain chain;
