@@ -42,6 +42,14 @@ void expectReportRateWithin(double report_rate, std::int64_t successes, std::int
                                         << interval.high << "]";
 }
 
+/// One experiment's seeded batch of `trials`, its rate checked against the report's.
+void expectScenarioMatchesReport(const std::string& scenario, double report_rate, int trials) {
+  const ScratchDir dir;
+  const std::int64_t successes = successesOf(scenario, trials, dir / "batch");
+  ::testing::Test::RecordProperty("successes", std::to_string(successes) + " of " + std::to_string(trials));
+  expectReportRateWithin(report_rate, successes, trials);
+}
+
 // Report 3.7: "On 30 consecutive trials, evenly distributed between the three environments
 // ... the hand achieved a 90% overall success rate" (figures 3-14 to 3-16: can on the table,
 // on a book, behind a book).
@@ -63,12 +71,7 @@ TEST(Regression, TheArmGraspsInNineOfTenTrialsOverItsThreeEnvironments) {
 
 // Report 4.4, figure 4-19: visual centering put the can in the grab zone in 70% of 10 trials.
 TEST(Regression, CenteringPutsTheCanInTheGrabZoneInSevenOfTenTrials) {
-  constexpr double kReportRate = 0.7;
-  constexpr int kTrials = 10;
-  const ScratchDir dir;
-  const std::int64_t successes = successesOf("scenarios/experiments/centering.yaml", kTrials, dir / "centering");
-  RecordProperty("successes", std::to_string(successes) + " of " + std::to_string(kTrials));
-  expectReportRateWithin(kReportRate, successes, kTrials);
+  expectScenarioMatchesReport("scenarios/experiments/centering.yaml", 0.7, 10);
 }
 
 // Report 5.4, figure 5-15: 5 runs round the course, "near-identical" paths, no box hit. The
@@ -90,12 +93,7 @@ TEST(Regression, WallFollowingGoesRoundTheCourseFiveTimesInFiveWithoutATouch) {
 // scenario fails a trial at its first touch). 20 trials rather than the report's 5: the rate
 // then fails this test only when the simulated robot is clearly worse, not on one unlucky seed.
 TEST(Regression, TheBasePassesTheDoorInFourOfFiveRuns) {
-  constexpr double kReportRate = 0.8;
-  constexpr int kTrials = 20;
-  const ScratchDir dir;
-  const std::int64_t successes = successesOf("scenarios/experiments/door.yaml", kTrials, dir / "door");
-  RecordProperty("successes", std::to_string(successes) + " of " + std::to_string(kTrials));
-  expectReportRateWithin(kReportRate, successes, kTrials);
+  expectScenarioMatchesReport("scenarios/experiments/door.yaml", 0.8, 20);
 }
 
 }  // namespace
