@@ -33,21 +33,22 @@ inline bool irRight(const InputPorts& in) { return in.on(sensor::kIrRight); }
 inline bool bothIrs(const InputPorts& in) { return irLeft(in) && irRight(in); }
 inline bool oneIrOnly(const InputPorts& in) { return irLeft(in) != irRight(in); }
 
-/// The body IR map after 5.2's clean-up, if the ir_rings wire carries a valid packet: the
-/// avoidance behaviors' map (and the door's), the rings merged and lone readings pruned.
-inline std::optional<ir_map::Map> ring(const InputPorts& in) {
-  const std::optional<IrRings> rings = in.get<IrRings>(sensor::kIrRings);
-  if (!rings) return std::nullopt;
-  return ir_map::cleaned(*rings);
-}
-
-/// The rings merged but not pruned: Thigmo's map. 5.2 prunes uncorroborated readings "for the
-/// avoidance behaviors", so that they are less "skittish"; a level that seeks objects out keeps
-/// a lone reading, which is often all that is left of a wall's end at a convex corner.
+/// The body IR rings merged (5.2, figure 5-7 left), if the ir_rings wire carries a valid packet:
+/// Thigmo's map. 5.2 prunes uncorroborated readings "for the avoidance behaviors", so that they
+/// are less "skittish"; a level that seeks objects out keeps a lone reading, which is often all
+/// that is left of a wall's end at a convex corner.
 inline std::optional<ir_map::Map> mergedRing(const InputPorts& in) {
   const std::optional<IrRings> rings = in.get<IrRings>(sensor::kIrRings);
   if (!rings) return std::nullopt;
   return ir_map::merge(*rings);
+}
+
+/// The merged map with lone readings pruned as well (5.2's whole clean-up): the avoidance
+/// behaviors' map, and the door's.
+inline std::optional<ir_map::Map> ring(const InputPorts& in) {
+  const std::optional<ir_map::Map> merged = mergedRing(in);
+  if (!merged) return std::nullopt;
+  return ir_map::corroborated(*merged);
 }
 
 /// "The fingers closed" (4.3 TAIL, 5.3 ORIENT and BALK), from the finger separation.
