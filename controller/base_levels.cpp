@@ -187,18 +187,32 @@ ModuleDef stare() {
 
 /// TAIL "watches for the hand to be in the parked position with the fingers closed. When this
 /// first occurs [rising edge], TAIL directs the robot to ballistically turn around to face the
-/// opposite direction" (kTailTurn_ns of turning; left, chosen).
+/// opposite direction" (kTailTurn_ns of turning; left, chosen). Once per closure: "it is only on
+/// the initial closure that the robot turns around" (5.3), so an arm that leaves home and parks
+/// again while LOST holds the fingers shut does not turn the robot once more. The "parked_closed"
+/// delay latches (its input reads its own last value) from the first parked-closed run until the
+/// fingers open.
 ModuleDef tail() {
+  const auto parkedClosed = [](const InputPorts& in) {
+    return where(in, &arm_space::Predicates::at_home) && fingersClosed(in);
+  };
   return {.name = "TAIL",
           .board = "seek",
           .inputs = {std::string(s::kHandPosition), std::string(s::kFingerSeparation)},
           .outputs = {rotatePort()},
           .mode = ModeMemoryDef{.initiation =
-                                    [](const InputPorts& in) {
-                                      return where(in, &arm_space::Predicates::at_home) && fingersClosed(in);
+                                    [parkedClosed](const InputPorts& in) {
+                                      return parkedClosed(in) && !in.timer("parked_closed");
                                     },
                                 .monostable_ns = kTailTurn_ns,
                                 .trigger = Trigger::RisingEdge},
+          .timers = {{.name = "parked_closed",
+                      .kind = TimerKind::Delay,
+                      .input =
+                          [parkedClosed](const InputPorts& in) {
+                            return fingersClosed(in) && (in.timer("parked_closed") || parkedClosed(in));
+                          },
+                      .preset_ns = kTailLatch_ns}},
           .transfer = [](const InputPorts&, OutputPorts& out) { out.send("rotate", kTurnLeft); }};
 }
 

@@ -99,6 +99,9 @@ inline constexpr TimeNs kApproachPulse_ns = milliseconds(600);
 /// TAIL's ballistic turn "to face the opposite direction": 180 degrees at the simulated base's
 /// 22.5 deg/s rotation is 8 s (chosen to match sim/base_drive.hpp's BaseDriveDef).
 inline constexpr TimeNs kTailTurn_ns = milliseconds(8000);
+/// How long TAIL's parked-and-closed latch takes to set. Any time far shorter than the arm's trip
+/// out of its parking spot and back, which takes seconds, will do (chosen 50 ms).
+inline constexpr TimeNs kTailLatch_ns = milliseconds(50);
 /// TUCK freezes the arm "if the base has advanced or retreated recently": chosen 3 s.
 inline constexpr TimeNs kTuckRecent_ns = milliseconds(3000);
 /// The fingers count as closed (TAIL, ORIENT, BALK: "monitor the separation of the fingers")

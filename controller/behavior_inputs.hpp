@@ -44,7 +44,7 @@ inline std::optional<ir_map::Map> mergedRing(const InputPorts& in) {
 }
 
 /// The merged map with lone readings pruned as well (5.2's whole clean-up): the avoidance
-/// behaviors' map, and the door's.
+/// behaviors' map.
 inline std::optional<ir_map::Map> ring(const InputPorts& in) {
   const std::optional<ir_map::Map> merged = mergedRing(in);
   if (!merged) return std::nullopt;
@@ -64,9 +64,10 @@ constexpr int headingError(Heading heading, int target) {
   return d >= kCompassCounts / 2 ? d - kCompassCounts : d;
 }
 
-/// A door in the cleaned IR scan (5.3).
+/// A door in the merged IR scan (5.3). Not pruned: that is for the avoidance behaviors (5.2), and
+/// a jamb passing at the side is often seen by one sensor only, so pruning hid every door.
 inline bool atDoor(const InputPorts& in) {
-  const std::optional<ir_map::Map> map = ring(in);
+  const std::optional<ir_map::Map> map = mergedRing(in);
   return map && ir_map::door(*map);
 }
 

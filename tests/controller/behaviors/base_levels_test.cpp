@@ -156,7 +156,7 @@ TEST_F(Behaviors, StareHoldsTheBaseForTwoScansAfterACanAndGetsBored) {
   EXPECT_EQ(said("STARE.translate", hold({}, 5 * s, can(128, 10, 150))), "");
 }
 
-TEST_F(Behaviors, TailTurnsTheRobotRoundOnceWhenTheHandIsParkedClosed) {
+TEST_F(Behaviors, TailTurnsTheRobotRoundOncePerClosureWhenTheHandIsParkedClosed) {
   EXPECT_EQ(said("TAIL.rotate", hold({}, 1 * s)), "");  // parked, fingers open: silent
   Senses closed{.finger_separation_m = 0.06};
   const Window w = hold(closed, kTailTurn_ns + 2 * s);
@@ -166,6 +166,13 @@ TEST_F(Behaviors, TailTurnsTheRobotRoundOnceWhenTheHandIsParkedClosed) {
               static_cast<double>(kTailTurn_ns), static_cast<double>(kAnswer_ns));
   EXPECT_EQ(winner(Resource::Rotate), "LIMP");
   EXPECT_EQ(said("TAIL.rotate", hold(closed, 2 * s)), "");
+  // "Only on the initial closure" (5.3): the arm goes out and parks again, the fingers still shut
+  // (LOST holding them): no second turn.
+  hold({.hand = kInSpaceLow, .finger_separation_m = 0.06}, 3 * s);
+  EXPECT_EQ(said("TAIL.rotate", hold(closed, kTailTurn_ns)), "");
+  // The fingers open and close again at home: a new closure, a new turn.
+  hold({}, 1 * s);
+  EXPECT_EQ(said("TAIL.rotate", hold(closed, 2 * s)), "left");
 }
 
 // ---- Lock (4.3) -----------------------------------------------------------------------------
