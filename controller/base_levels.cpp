@@ -36,6 +36,16 @@ ModuleDef limp() {
           .transfer = [](const InputPorts&, OutputPorts& out) { out.send("rotate", kNoRotation); }};
 }
 
+/// Swivel turns the base for the extended arm, to centre a can between the fingers (3.6). A
+/// parked hand's IRs, 0.86 m up in front of the body, see walls and door jambs as the robot
+/// drives; QUENCH, above every navigation behavior, would lock the base's rotation mid-turn, and
+/// TWIST would turn it for a jamb. So both are silent while the hand is AT-HOME (chosen: the
+/// report does not say, and Swivel acts only on a hand out grasping).
+bool handOut(const InputPorts& in) {
+  const std::optional<arm_space::Predicates> p = space(in);
+  return p && !p->at_home;
+}
+
 /// TWIST: "its applicability predicate waits until it is sure that it has seen an object on one
 /// side only" (delays of kTwistWait_ns); "we use the rising edge of the recognition predicate to
 /// set the module's mode memory monostable", whose time (kTwistMaxTurn_ns) bounds the turn. It
@@ -48,8 +58,9 @@ ModuleDef twist() {
   return {
       .name = "TWIST",
       .board = "swivel",
-      .inputs = {std::string(s::kIrLeft), std::string(s::kIrRight)},
+      .inputs = {std::string(s::kIrLeft), std::string(s::kIrRight), std::string(s::kHandPosition)},
       .outputs = {rotatePort()},
+      .applicable = handOut,
       .mode = ModeMemoryDef{.initiation =
                                 [](const InputPorts& in) {
                                   return in.timer("left only") || in.timer("right only");
@@ -79,8 +90,9 @@ ModuleDef twist() {
 ModuleDef quench() {
   return {.name = "QUENCH",
           .board = "swivel",
-          .inputs = {std::string(s::kIrLeft), std::string(s::kIrRight)},
+          .inputs = {std::string(s::kIrLeft), std::string(s::kIrRight), std::string(s::kHandPosition)},
           .outputs = {rotatePort()},
+          .applicable = handOut,
           .mode = ModeMemoryDef{
               .initiation = [](const InputPorts& in) { return in.timer("left") && in.timer("right"); },
               .satisfaction = [](const InputPorts& in) { return !in.timer("left") && !in.timer("right"); },

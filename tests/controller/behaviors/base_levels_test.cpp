@@ -105,6 +105,16 @@ TEST_F(Behaviors, QuenchLocksRotationOnceBothIrsWereOnRecentlyUntilNeitherIsForA
               static_cast<double>(kQuenchRecent_ns), static_cast<double>(2 * kAnswer_ns));
 }
 
+TEST_F(Behaviors, SwivelLeavesTheBaseAloneWhileTheHandIsParked) {
+  // A parked hand's IRs see a wall on one side, then a jamb on the other, as the robot drives.
+  Senses left{.ir_left = true}, right{.ir_right = true};
+  const Window one_side = hold(left, 3 * s);
+  EXPECT_EQ(said("TWIST.rotate", one_side), "");  // out, it would turn after kTwistWait_ns
+  hold({}, 300 * ms);
+  const Window other_side = hold(right, 1 * s);
+  EXPECT_EQ(said("QUENCH.rotate", other_side), "");  // out, it would lock rotation at once
+}
+
 // ---- Seek (4.3) -----------------------------------------------------------------------------
 
 CanSighting can(int x, int y, int disparity) {
