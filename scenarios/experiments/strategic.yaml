@@ -8,7 +8,9 @@
 # further south". Success: his centre in the world's home area (the home room's floor up to 3.5 m
 # south of the wall and 1.5 m either side of the door) when the trial ends, so a robot that passes
 # the door and comes back does not count.
-# The report gives no rate.
+# The report gives no rate: the baseline is this simulator's, 14 of 20 (seeds 6000..6019), Wilson
+# [0.48, 0.86]. The failures: wedged in the doorway with the parked hand against a jamb (the base
+# then held by POINT), or back through the door into the north room.
 name: strategic
 world: ../../worlds/experiments/strategic.yaml
 robot: ../../models/herbert.urdf
@@ -23,4 +25,5 @@ success:
 controller:
   kind: colony
 experiment:
-  trials: 10
+  trials: 20
+  baseline: {successes: 14, trials: 20}

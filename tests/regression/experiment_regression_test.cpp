@@ -96,5 +96,12 @@ TEST(Regression, TheBasePassesTheDoorInFourOfFiveRuns) {
   expectScenarioMatchesReport("scenarios/experiments/door.yaml", 0.8, 20);
 }
 
+// Report 5.3, figures 5-12 and 5-14 left: home by the compass and the doors. The report gives
+// no rate; the scenario's baseline is the measured 14 of 20. This fails when the baseline's 0.7
+// lies above the interval of a rerun, as at 9 of 20 or fewer: 1.7% odds by chance at a true 0.7.
+TEST(Regression, StrategicNavigationGetsHomeAtItsBaselineRate) {
+  expectScenarioMatchesReport("scenarios/experiments/strategic.yaml", 0.7, 20);
+}
+
 }  // namespace
 }  // namespace herbert
