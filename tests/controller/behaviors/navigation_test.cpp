@@ -149,6 +149,14 @@ TEST_F(Behaviors, OrientTurnsTowardSouthAtADoorOnTheWayHome) {
             "");  // no wide aperture: a corridor, not a door
 }
 
+TEST_F(Behaviors, LostFindsADoorWhoseJambsAreEachSeenByOneSensor) {
+  // Following a wall past a doorway on its left: the near jamb at position 0 and the far one at
+  // 4, each seen by one sensor, a gap of 3 (1..3) between and 11 open on the right. Pruning lone
+  // readings (5.2, for the avoidance behaviors) would leave an empty map and no door.
+  const Senses passing{.rings = bottom({0, 4}), .compass = kWest};
+  EXPECT_EQ(said("LOST.fingers", hold(passing, 1 * s)), "close");
+}
+
 TEST_F(Behaviors, BalkForbidsTranslationAtADoorUnlessWithinThirtyDegreesOfHome) {
   const Window w = hold(atDoor(kEast), 1 * s);  // 90 degrees off
   EXPECT_EQ(said("BALK.translate", w), "hold");
