@@ -36,11 +36,12 @@ ModuleDef limp() {
           .transfer = [](const InputPorts&, OutputPorts& out) { out.send("rotate", kNoRotation); }};
 }
 
-/// Swivel turns the base for the extended arm, to centre a can between the fingers (3.6). A
-/// parked hand's IRs, 0.86 m up in front of the body, see walls and door jambs as the robot
-/// drives; QUENCH, above every navigation behavior, would lock the base's rotation mid-turn, and
-/// TWIST would turn it for a jamb. So both are silent while the hand is AT-HOME (chosen: the
-/// report does not say, and Swivel acts only on a hand out grasping).
+/// The hand out of its parking spot (not AT-HOME): POINT's condition, and Swivel's. Swivel turns
+/// the base for the extended arm, to centre a can between the fingers (3.6). A parked hand's IRs,
+/// 0.86 m up in front of the body, see walls and door jambs as the robot drives; QUENCH, above
+/// every navigation behavior, would lock the base's rotation mid-turn, and TWIST would turn it for
+/// a jamb. So both are silent while the hand is parked (chosen: the report does not say, and
+/// Swivel acts only on a hand out grasping).
 bool handOut(const InputPorts& in) {
   const std::optional<arm_space::Predicates> p = space(in);
   return p && !p->at_home;
@@ -253,11 +254,7 @@ ModuleDef point() {
           .board = "lock",
           .inputs = {std::string(s::kHandPosition)},
           .outputs = {translatePort(), rotatePort()},
-          .applicable =
-              [](const InputPorts& in) {
-                const std::optional<arm_space::Predicates> p = space(in);
-                return p && !p->at_home;
-              },
+          .applicable = handOut,
           .transfer =
               [](const InputPorts&, OutputPorts& out) {
                 out.send("translate", BaseDrive::Hold);
