@@ -39,8 +39,6 @@ Map merge(IrRings rings) {
 
 Map corroborated(Map map) { return static_cast<Map>(map & (fromNext(map) | fromPrevious(map))); }
 
-Map cleaned(IrRings rings) { return corroborated(merge(rings)); }
-
 bool anyWithin(Map map, int max_from_front) {
   for (int i = 0; i < kPositions; ++i) {
     if (occupied(map, i) && fromFront(i) <= max_from_front) return true;

@@ -48,10 +48,6 @@ Map merge(IrRings rings);
 /// adjacent sensor" (false triggers from bright lights, cosine-law drop-ins).
 Map corroborated(Map map);
 
-/// Both clean-ups, in that order: the map of the avoidance behaviors (BLOCK, VEER); Thigmo and the
-/// door test read merge() alone (behavior_inputs.hpp).
-Map cleaned(IrRings rings);
-
 /// Whether any position within `max_from_front` of straight ahead sees something.
 bool anyWithin(Map map, int max_from_front);
 

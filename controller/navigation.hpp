@@ -11,7 +11,8 @@
 //             door, homeward: no translation unless within +/-30 degrees of home), LOST (at a door
 //             not approached from home within +/-55 degrees: close the hand for a while)
 //
-// Every IR-based behavior reads the map after 5.2's clean-up (ir_map::cleaned). Ports:
+// The avoidance behaviors (BLOCK, VEER) read the IR rings merged and pruned (5.2's clean-up);
+// Thigmo and the door test read them merged only (behavior_inputs.hpp). Ports:
 // "translate" (BaseDrive), "rotate" (RotationWires), LOST's "fingers" (FingerWires). The report
 // names two modules TWIST (3.6 and 5.2); module names are unique here, so the Stall level's one
 // is TWIST-NAV.

@@ -44,7 +44,7 @@ TEST(IrMap, UncorroboratedReadingsArePruned) {
   // "Pruning proximity readings that are not corroborated by at least one adjacent sensor".
   EXPECT_EQ(corroborated(positions({0, 5, 6, 10})), positions({5, 6}));
   EXPECT_EQ(corroborated(positions({15, 0})), positions({15, 0}));  // neighbours across the front
-  EXPECT_EQ(cleaned({.bottom = positions({1}), .top = 1U << 0}), positions({0, 1}));  // top fills in bottom
+  EXPECT_EQ(corroborated(merge({.bottom = positions({1}), .top = 1U << 0})), positions({0, 1}));  // top fills in bottom
 }
 
 TEST(IrMap, BlockedMeansAnApertureUnderThreeReadingsAhead) {
