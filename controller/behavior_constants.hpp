@@ -91,8 +91,10 @@ inline constexpr TimeNs kStareBoredAfter_ns = milliseconds(30'000);
 /// ... and "for a while" disregards all objects sighted: chosen 20 s.
 inline constexpr TimeNs kStareBoredFor_ns = milliseconds(20'000);
 /// ALIGN's "brief rotation pulse", one per scan, "determined by the ALIGN module's monostable":
-/// chosen 0.2 s (about 4.5 degrees at 22.5 deg/s, so that the robot undershoots, as reported).
-inline constexpr TimeNs kAlignPulse_ns = milliseconds(200);
+/// chosen 0.1 s. The base turns about 4.5 degrees for it (3.6: "the minimum achievable turn is
+/// about 5 degrees"), because the packets, the suppressor's hold and the base's 0.2 s command
+/// period stretch it; a 0.2 s pulse turned 9, 0.12 m at the workspace centre, past the 3" grab zone.
+inline constexpr TimeNs kAlignPulse_ns = milliseconds(100);
 /// APPROACH drives for this long after each report that asks it to. Chosen 0.6 s, about 0.15 m
 /// at the simulated base's 0.25 m/s, within one scan period so consecutive scans re-decide.
 inline constexpr TimeNs kApproachPulse_ns = milliseconds(600);

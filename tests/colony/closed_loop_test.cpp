@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "sim/scenario_def.hpp"
@@ -81,6 +82,52 @@ struct Watch final : TrialObserver {
     }
   }
 };
+
+/// The base's heading and who drives its rotation, every step.
+struct Turns final : TrialObserver {
+  struct Sample {
+    double time_s, yaw_rad;
+    std::string rotate;  ///< the module in charge of the rotate wire, "" for none
+  };
+  std::vector<Sample> samples;
+  void begin(const Simulation&) override {}
+  void afterStep(const Simulation& sim, const LoopView& view) override {
+    Sample s{sim.time_s(), sim.body().basePose().yaw_rad, ""};
+    for (const auto& w : view.in_charge)
+      if (w.wire == "rotate") s.rotate = w.module;
+    samples.push_back(s);
+  }
+  /// How far the base turned from the start of the `n`th run of `module` on the rotate wire
+  /// (0 first) to `settle_s` after it ended, in degrees; nullopt if there was no such run.
+  std::optional<double> pulseTurnDeg(const std::string& module, int n, double settle_s) const {
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (samples[i].rotate != module || (i > 0 && samples[i - 1].rotate == module) || n-- > 0) continue;
+      std::size_t end = i;
+      while (end < samples.size() && samples[end].rotate == module) ++end;
+      if (end == samples.size()) return std::nullopt;
+      std::size_t after = end;
+      while (after + 1 < samples.size() && samples[after].time_s < samples[end].time_s + settle_s) ++after;
+      return (samples[after].yaw_rad - samples[i].yaw_rad) * 180 / M_PI;
+    }
+    return std::nullopt;
+  }
+};
+
+TEST(ClosedLoop, EachAlignPulseTurnsTheBaseAboutFiveDegrees) {
+  // Seek alone, the can 8 degrees to the right: ALIGN's "brief rotation pulse" per scan (4.3).
+  // 3.6: "the minimum achievable turn is about 5 degrees", and ALIGN's pulse is the shortest
+  // the base can make. Expected: each of the first two pulses turns it right by 4.5 degrees
+  // within 1.5 (measured 0.7 s after the pulse, when the base has stopped and before the next
+  // scan); a pulse the base's command period and deceleration stretch turns it 9.
+  const auto scenario = scenario::loadScenario(test::sourcePath("tests/data/colony/align.yaml"));
+  Turns turns;
+  runTrial(scenario, scenario.seed, {.observer = &turns});
+  for (int n = 0; n < 2; ++n) {
+    const std::optional<double> turned = turns.pulseTurnDeg("ALIGN", n, 0.7);
+    ASSERT_TRUE(turned) << "no ALIGN pulse " << n;
+    EXPECT_NEAR(*turned, -4.5, 1.5) << "pulse " << n;
+  }
+}
 
 TEST(ClosedLoop, TheArmDeploysFindsTheBenchSkimsAlongItAndGraspsTheCan) {
   // Local, Skim, Park, Path (with Grip and Cradle) on; every base level off. The can stands

@@ -125,7 +125,7 @@ CanSighting can(int x, int y, int disparity) {
 }
 
 TEST_F(Behaviors, AlignEmitsABriefRotationPulsePerScanTowardTheCan) {
-  // A can left of the workspace's slice: one kAlignPulse_ns (0.2 s) left turn per report.
+  // A can left of the workspace's slice: one kAlignPulse_ns (0.1 s) left turn per report.
   const Window w = hold({}, kScanPeriod_ns, can(40, 12, 140));
   EXPECT_EQ(said("ALIGN.rotate", w), "left");
   EXPECT_NEAR(static_cast<double>(*last("ALIGN.rotate", w) - *first("ALIGN.rotate", w)),
