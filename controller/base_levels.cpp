@@ -232,17 +232,22 @@ ModuleDef tail() {
 // ---- Lock (4.3) -----------------------------------------------------------------------------
 
 /// TUCK "freezes the arm if the base has advanced or retreated recently" (kTuckRecent_ns after
-/// the base_motion wire last said so).
+/// the base_motion wire last said so), because "we do not want the arm to be deployed until the
+/// robot has finished aligning itself with the can": ALIGN's turns count too (base_turn, chosen).
+/// Otherwise the arm deploys while ALIGN is still turning toward a can APPROACH ignores for
+/// being off the workspace's line, POINT locks the base, and the can is left out of reach.
 ModuleDef tuck() {
+  const auto moving = [](const InputPorts& in, std::string_view wire) {
+    const std::optional<BaseDrive> motion = in.get<BaseDrive>(wire);
+    return motion && *motion != BaseDrive::Hold;
+  };
   return {.name = "TUCK",
           .board = "lock",
-          .inputs = {std::string(s::kBaseMotion)},
+          .inputs = {std::string(s::kBaseMotion), std::string(s::kBaseTurn)},
           .outputs = {{.name = "arm", .type = ValueType::ArmDirection}},
           .mode = ModeMemoryDef{.initiation =
-                                    [](const InputPorts& in) {
-                                      const std::optional<BaseDrive> motion =
-                                          in.get<BaseDrive>(s::kBaseMotion);
-                                      return motion && *motion != BaseDrive::Hold;
+                                    [moving](const InputPorts& in) {
+                                      return moving(in, s::kBaseMotion) || moving(in, s::kBaseTurn);
                                     },
                                 .monostable_ns = kTuckRecent_ns},
           .transfer = [](const InputPorts&, OutputPorts& out) { out.send("arm", body::ArmDirection::Stop); }};

@@ -25,6 +25,18 @@ std::uint16_t bits(const body::IrRingReading<N>& ring) {
   return out;
 }
 
+/// The sign of an encoder's change since `last` (which it then updates): Hold within `deadband`
+/// and on the first reading.
+body::BaseDrive change(double reading, std::optional<double>& last, double deadband) {
+  body::BaseDrive sign = body::BaseDrive::Hold;
+  if (last) {
+    if (reading - *last > deadband) sign = body::BaseDrive::Increase;
+    if (reading - *last < -deadband) sign = body::BaseDrive::Decrease;
+  }
+  last = reading;
+  return sign;
+}
+
 std::uint8_t byte(int v) { return static_cast<std::uint8_t>(std::clamp(v, 0, 255)); }
 
 }  // namespace
@@ -34,7 +46,8 @@ SensorAdapter::SensorAdapter(const Colony& c)
          c.wire(sensor::kIrLeft),       c.wire(sensor::kIrRight),       c.wire(sensor::kForceLo),
          c.wire(sensor::kForceHi),      c.wire(sensor::kAbsForceHi),    c.wire(sensor::kHandPosition),
          c.wire(sensor::kFingerSeparation), c.wire(sensor::kArmStill),  c.wire(sensor::kIrRings),
-         c.wire(sensor::kStalled),      c.wire(sensor::kBaseMotion),    c.wire(sensor::kCompass),
+         c.wire(sensor::kStalled),      c.wire(sensor::kBaseMotion),    c.wire(sensor::kBaseTurn),
+         c.wire(sensor::kCompass),
          c.wire(sensor::kCanSighting)} {}
 
 std::vector<SensorPacket> SensorAdapter::packets(const body::SensorReadings& r, TimeNs now_ns) {
@@ -89,14 +102,8 @@ void SensorAdapter::rings(const body::SensorReadings& r, std::vector<SensorPacke
 
 void SensorAdapter::base(const body::BaseReading& r, std::vector<SensorPacket>& out) {
   out.push_back({w_.stalled, r.raw.stalled});
-  body::BaseDrive motion = body::BaseDrive::Hold;
-  if (last_odometer_m_) {
-    const double moved_m = r.raw.odometer_m - *last_odometer_m_;
-    if (moved_m > kBaseMotionDeadband_m) motion = body::BaseDrive::Increase;
-    if (moved_m < -kBaseMotionDeadband_m) motion = body::BaseDrive::Decrease;
-  }
-  last_odometer_m_ = r.raw.odometer_m;
-  out.push_back({w_.base_motion, motion});
+  out.push_back({w_.base_motion, change(r.raw.odometer_m, last_odometer_m_, kBaseMotionDeadband_m)});
+  out.push_back({w_.base_turn, change(r.raw.heading_enc_rad, last_heading_enc_rad_, kBaseTurnDeadband_rad)});
 }
 
 std::optional<SensorPacket> SensorAdapter::striperLine(const vision::DisparityLine& line) {

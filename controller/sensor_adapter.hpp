@@ -7,6 +7,7 @@
 // Two wires are computed here from successive samples, as the mutant and base boards did: the
 // arm's motion predicate (3.5) and the base's direction of motion (3.6).
 
+#include <numbers>
 #include <optional>
 #include <vector>
 
@@ -21,6 +22,9 @@ namespace herbert::controller {
 /// base_motion's deadband: an odometer change smaller than this over one base sample reads as
 /// standing still (chosen, sensor_wires.hpp).
 inline constexpr double kBaseMotionDeadband_m = 0.01;
+/// base_turn's deadband: a steering encoder change smaller than this over one base sample reads
+/// as not turning (chosen, sensor_wires.hpp; ALIGN's shortest pulse turns about 4.5 degrees).
+inline constexpr double kBaseTurnDeadband_rad = std::numbers::pi / 180.0;
 
 class SensorAdapter {
  public:
@@ -43,7 +47,7 @@ class SensorAdapter {
   struct Wires {
     WireId finger_beam, tip_switch, wrist_switch, ir_left, ir_right;
     WireId force_lo, force_hi, abs_force_hi, hand_position, finger_separation, arm_still;
-    WireId ir_rings, stalled, base_motion, compass, can_sighting;
+    WireId ir_rings, stalled, base_motion, base_turn, compass, can_sighting;
   };
   void hand(const body::HandReading& r, std::vector<SensorPacket>& out);
   void arm(const body::ArmReading& r, TimeNs now_ns, std::vector<SensorPacket>& out);
@@ -52,7 +56,7 @@ class SensorAdapter {
 
   Wires w_;
   double hand_s_ = -1, arm_s_ = -1, rings_s_ = -1, base_s_ = -1, compass_s_ = -1;  ///< last posted sample times
-  std::optional<double> last_odometer_m_;
+  std::optional<double> last_odometer_m_, last_heading_enc_rad_;
   std::optional<HandPosition> still_from_;  ///< the hand where the last motion interval began
   TimeNs next_still_ns_ = 0;
   vision::LovpChain lovp_;

@@ -41,6 +41,7 @@ inline constexpr std::string_view kArmStill = "arm_still";
 inline constexpr std::string_view kIrRings = "ir_rings";
 inline constexpr std::string_view kStalled = "stalled";
 inline constexpr std::string_view kBaseMotion = "base_motion";
+inline constexpr std::string_view kBaseTurn = "base_turn";
 inline constexpr std::string_view kCompass = "compass";
 inline constexpr std::string_view kCanSighting = "can_sighting";
 
@@ -68,7 +69,7 @@ inline constexpr double kLovpRate_hz = 1.0 / 1.1;
 inline constexpr TimeNs kLovpStale_ns = milliseconds(250);
 
 /// Every sensor wire, with what it stands for.
-inline constexpr std::array<SensorWire, 16> kSensorWires = {{
+inline constexpr std::array<SensorWire, 17> kSensorWires = {{
     {kFingerBeam, ValueType::Bool, kHandRate_hz, kHandStale_ns,
      "3.2: the IR beam across the back edge of the fingers, about 1\" up from the tips, is broken "
      "(body::HandReading::finger_beam_broken)"},
@@ -105,6 +106,10 @@ inline constexpr std::array<SensorWire, 16> kSensorWires = {{
     {kBaseMotion, ValueType::BaseDrive, kBodyRate_hz, kBodyStale_ns,
      "3.6, 4.3: the base's translation from its wheel encoder: Increase = advancing, Decrease = "
      "backing up, Hold = still (sign of the odometer's change over one period, 1 cm deadband: "
+     "chosen); rate chosen"},
+    {kBaseTurn, ValueType::BaseDrive, kBodyRate_hz, kBodyStale_ns,
+     "4.3: the base's rotation from its steering encoder: Increase = turning left, Decrease = "
+     "right, Hold = still (sign of the encoder's change over one period, 1 degree deadband: "
      "chosen); rate chosen"},
     {kCompass, ValueType::Heading, kBodyRate_hz, kBodyStale_ns,
      "5.1: the flux-gate compass, 256 counts clockwise from perceived north "

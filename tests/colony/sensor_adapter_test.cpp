@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <random>
 
 #include "controller/herbert_wiring.hpp"
@@ -41,8 +42,8 @@ body::SensorReadings goodAt(double t_s) {
 TEST_F(Adapter, NothingIsPostedBeforeTheFirstSampleNorTwiceForOne) {
   EXPECT_TRUE(adapter_.packets(body::SensorReadings{}, 0).empty());  // every status NoData
   const body::SensorReadings r = goodAt(0.1);
-  // Hand 5 wires, arm 5 (no motion predicate yet), rings 1, base 2, compass 1.
-  EXPECT_EQ(adapter_.packets(r, milliseconds(100)).size(), 14u);
+  // Hand 5 wires, arm 5 (no motion predicate yet), rings 1, base 3, compass 1.
+  EXPECT_EQ(adapter_.packets(r, milliseconds(100)).size(), 15u);
   EXPECT_TRUE(adapter_.packets(r, milliseconds(110)).empty());  // the same samples again
 }
 
@@ -107,6 +108,19 @@ TEST_F(Adapter, BaseMotionIsTheOdometersSignBeyondACentimetre) {
   EXPECT_EQ(after(0.2, 0.025), body::BaseDrive::Increase);  // 25 mm in 0.1 s: 0.25 m/s forward
   EXPECT_EQ(after(0.3, 0.030), body::BaseDrive::Hold);      // 5 mm: within the deadband
   EXPECT_EQ(after(0.4, 0.010), body::BaseDrive::Decrease);  // 20 mm back
+}
+
+TEST_F(Adapter, BaseTurnIsTheSteeringEncodersSignBeyondADegree) {
+  body::SensorReadings r = goodAt(0.1);
+  EXPECT_EQ(std::get<body::BaseDrive>(*on(adapter_.packets(r, 0), sensor::kBaseTurn)), body::BaseDrive::Hold);
+  const auto after = [&](double t_s, double heading_deg) {
+    r.base.time_s = t_s;
+    r.base.raw.heading_enc_rad = heading_deg * std::numbers::pi / 180;
+    return std::get<body::BaseDrive>(*on(adapter_.packets(r, fromSeconds(t_s)), sensor::kBaseTurn));
+  };
+  EXPECT_EQ(after(0.2, 2.25), body::BaseDrive::Increase);  // 22.5 deg/s for 0.1 s: turning left
+  EXPECT_EQ(after(0.3, 2.75), body::BaseDrive::Hold);      // half a degree: within the deadband
+  EXPECT_EQ(after(0.4, 1.0), body::BaseDrive::Decrease);   // 1.75 degrees right
 }
 
 TEST_F(Adapter, AStriperSweepBecomesOneCanSightingAtItsLastLine) {

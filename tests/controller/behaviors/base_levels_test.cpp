@@ -201,6 +201,20 @@ TEST_F(Behaviors, TuckFreezesTheArmWhileTheBaseMovesAndForAWhileAfter) {
   EXPECT_EQ(winner(Resource::Arm), "DESCEND");  // released: "time for it to extend"
 }
 
+// 4.3: "we do not want the arm to be deployed until the robot has finished aligning itself with
+// the can": a turn (ALIGN's pulses) holds the arm as an advance does, for kTuckRecent_ns after.
+TEST_F(Behaviors, TuckAlsoWaitsForTheBaseToStopTurning) {
+  Senses stopped{.hand = kInSpaceLow};
+  hold(stopped, 1 * s);
+  Senses turning = stopped;
+  turning.base_turn = body::BaseDrive::Increase;
+  EXPECT_EQ(said("TUCK.arm", hold(turning, 1 * s)), "stop");
+  EXPECT_EQ(winner(Resource::Arm), "TUCK");
+  const Window after = hold(stopped, 5 * s);
+  EXPECT_NEAR(static_cast<double>(*last("TUCK.arm", after) - after.from), static_cast<double>(kTuckRecent_ns),
+              static_cast<double>(2 * kAnswer_ns));
+}
+
 TEST_F(Behaviors, PointForbidsBaseMotionUnlessTheHandIsHome) {
   EXPECT_EQ(said("POINT.translate", hold({}, 1 * s)), "");  // parked: silent
   const Window w = hold(armOut(), 1 * s);

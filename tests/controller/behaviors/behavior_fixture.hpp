@@ -48,6 +48,7 @@ struct Senses {
   IrRings rings{};
   bool stalled = false;
   body::BaseDrive base_motion = body::BaseDrive::Hold;
+  body::BaseDrive base_turn = body::BaseDrive::Hold;
   std::uint8_t compass = 0;  ///< counts, 0 = north
 };
 
@@ -171,6 +172,7 @@ inline Window Behaviors::hold(const Senses& in, TimeNs duration, std::optional<C
         {colony_.wire(kIrRings), in.rings},
         {colony_.wire(kStalled), in.stalled},
         {colony_.wire(kBaseMotion), in.base_motion},
+        {colony_.wire(kBaseTurn), in.base_turn},
         {colony_.wire(kCompass), Heading{in.compass}},
     };
     if (can) p.push_back({colony_.wire(kCanSighting), *can});
