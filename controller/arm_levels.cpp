@@ -125,13 +125,23 @@ ModuleDef bounce() {
 /// UNCRASH "detects when the hand has run forward into something by looking for situations in
 /// which the wrist senses a force but the fingers do not", and makes the hand "simultaneously
 /// back away from the obstacle and ... rise"; like BOUNCE it goes on a little after
-/// (kUncrashMonostable_ns).
+/// (kUncrashMonostable_ns). A crash begins with the wrist switch closing while the tips feel
+/// nothing (timer "closing"), and lasts while that holds (timer "crash", latched by its own last
+/// value). When the tips press on a table the wrist closes with them, and the finger assembly,
+/// rocked back several degrees, swings onto its stop a moment after the tips have lifted: a
+/// wrist still closed then is not the hand running into something.
 ModuleDef uncrash() {
   ModuleDef m = armModule("UNCRASH", "skim", {std::string(s::kWristSwitch), std::string(s::kTipSwitch)},
                           move(ArmDirection::InUp));
-  m.mode = ModeMemoryDef{
-      .initiation = [](const InputPorts& in) { return in.on(s::kWristSwitch) && !in.on(s::kTipSwitch); },
-      .monostable_ns = kUncrashMonostable_ns};
+  const auto crashing = [](const InputPorts& in) {
+    return in.on(s::kWristSwitch) && !in.on(s::kTipSwitch) && (in.timer("closing") || in.timer("crash"));
+  };
+  m.timers = {{.name = "closing",
+               .input = [](const InputPorts& in) { return in.on(s::kWristSwitch); },
+               .preset_ns = kUncrashOnset_ns,
+               .trigger = Trigger::RisingEdge},
+              {.name = "crash", .input = crashing, .preset_ns = kUncrashLatch_ns}};
+  m.mode = ModeMemoryDef{.initiation = crashing, .monostable_ns = kUncrashMonostable_ns};
   return m;
 }
 

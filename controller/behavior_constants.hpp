@@ -46,6 +46,12 @@ inline constexpr TimeNs kSurfaceMonostable_ns = milliseconds(3000);
 /// UNCRASH backs away and rises; the report gives no time. Chosen 1 s, about 1.3" of travel,
 /// long enough for the finger beam to clear the back edge of a deposited can (3.4).
 inline constexpr TimeNs kUncrashMonostable_ns = milliseconds(1000);
+/// UNCRASH acts on the wrist switch's closing, seen in the one board run that first reads it
+/// closed: chosen 50 ms, shorter than any board's period (100 ms less 20%) ...
+inline constexpr TimeNs kUncrashOnset_ns = milliseconds(50);
+/// ... and holds its crash from run to run while the wrist stays closed without the tips: chosen
+/// 150 ms, longer than any board's period (100 ms and 20%).
+inline constexpr TimeNs kUncrashLatch_ns = milliseconds(150);
 
 // ---- Park and Path (3.5) --------------------------------------------------------------------
 

@@ -167,6 +167,20 @@ TEST_F(Behaviors, UncrashBacksAwayAndRisesWhenTheWristButNoTipFeelsForce) {
               static_cast<double>(kUncrashMonostable_ns), static_cast<double>(2 * kAnswer_ns));
 }
 
+// A touch-down: tips and wrist close together, the tips lift first (BOUNCE), and the finger
+// assembly swings back onto its stop a moment later. The wrist still closed without the tips is
+// not a crash: UNCRASH stays out, and acts again on the next closing of the wrist alone.
+TEST_F(Behaviors, UncrashIgnoresTheWristStillClosedAfterTheTipsLift) {
+  Senses both = exploring();
+  both.wrist = both.tip = true;
+  hold(both, 300 * ms);
+  Senses lingering = exploring();
+  lingering.wrist = true;
+  EXPECT_EQ(said("UNCRASH.arm", hold(lingering, 800 * ms)), "");
+  hold(exploring(), 1 * s);
+  EXPECT_EQ(said("UNCRASH.arm", hold(lingering, 500 * ms)), "in-up");
+}
+
 // ---- Park (3.5) -----------------------------------------------------------------------------
 
 TEST_F(Behaviors, EngardeDeploysUpThenOutAfterBeingParkedAwhileWithARefractoryPeriod) {
