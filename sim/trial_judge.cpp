@@ -126,28 +126,32 @@ std::optional<std::string> Judge::unmet() {
   return std::nullopt;
 }
 
-bool Judge::canHeld(const CanHeld& c) const {
+bool Judge::betweenJaws(std::size_t i) const {
   const Eigen::Vector3d tips = sim_.fingertipCentre();
   const double beam_z = sim_.body().linkFrame("finger_beam").translation().z();
+  const auto& can = sim_.world().cans()[i];
+  const btVector3 p = can.body->getWorldTransform().getOrigin();
+  const double lateral = std::hypot(p.x() - tips.x(), p.y() - tips.y());
+  const double half_height = can.height_m / 2;
+  // The beam, 1" up from the tips, would see its side (3.2).
+  return lateral < can.radius_m && p.z() - half_height < beam_z && p.z() + half_height > tips.z();
+}
+
+bool Judge::canHeld(const CanHeld& c) const {
   const auto& cans = sim_.world().cans();
   for (std::size_t i = 0; i < cans.size(); ++i) {
-    const btVector3 p = cans[i].body->getWorldTransform().getOrigin();
-    const double lateral = std::hypot(p.x() - tips.x(), p.y() - tips.y());
-    const double half_height = cans[i].height_m / 2;
-    // Between the jaws: its axis near the fingertip centre, and its side across the finger
-    // beam's height (the beam, 1" up from the tips, would see it: 3.2).
-    if (p.z() - start_z_[i] >= c.min_lift_m && lateral < cans[i].radius_m && p.z() - half_height < beam_z &&
-        p.z() + half_height > tips.z())
-      return true;
+    const double lift_m = cans[i].body->getWorldTransform().getOrigin().z() - start_z_[i];
+    if (lift_m >= c.min_lift_m && betweenJaws(i)) return true;
   }
   return false;
 }
 
 bool Judge::canInArea(const CanInArea& c) const {
   const auto [lo, hi] = bounds(sim_.world().def(), c.min_m, c.max_m);
-  for (const auto& can : sim_.world().cans()) {
-    const btVector3 p = can.body->getWorldTransform().getOrigin();
-    if (inside({p.x(), p.y()}, lo, hi) && Simulation::tilt(can) < kUprightTilt_rad) return true;
+  const auto& cans = sim_.world().cans();
+  for (std::size_t i = 0; i < cans.size(); ++i) {
+    const btVector3 p = cans[i].body->getWorldTransform().getOrigin();
+    if (inside({p.x(), p.y()}, lo, hi) && Simulation::tilt(cans[i]) < kUprightTilt_rad && !betweenJaws(i)) return true;
   }
   return false;
 }

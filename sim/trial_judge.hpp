@@ -27,6 +27,9 @@ class Judge {
 
  private:
   bool canHeld(const scenario::CanHeld& c) const;
+  /// Whether can `i` is between the jaws: its axis near the fingertip centre, its side across
+  /// the finger beam's height.
+  bool betweenJaws(std::size_t i) const;
   bool canInArea(const scenario::CanInArea& c) const;
   /// Once the base has come to rest: whether a can stood in the grab zone then.
   std::optional<bool> grabZoneAtRest(const scenario::CanInGrabZone& c);

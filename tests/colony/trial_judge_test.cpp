@@ -52,6 +52,17 @@ TEST(TrialJudge, TouchingTheWorldFailsNamingLinkAndPart) {
   EXPECT_LT(r.sim_time_s, 4.0);
 }
 
+// 5.3: the task ends with "the can set down in the home area". A can standing upright inside
+// the area between the hand's closing jaws is held, not set down: the trial runs out (3 s).
+// The same kind of can standing on the lab's bench, clear of the hand, counts at once.
+TEST(TrialJudge, OnlyACanSetDownCountsAsInTheArea) {
+  const TrialResult held = run("can-in-hand.yaml");
+  EXPECT_EQ(held.outcome, Outcome::Timeout) << held.reason;
+  const TrialResult set_down = run("can-set-down.yaml");
+  EXPECT_EQ(set_down.outcome, Outcome::Success) << set_down.reason;
+  EXPECT_LT(set_down.sim_time_s, 0.1);
+}
+
 TEST(TrialJudge, AnExceptedObjectMayBeTouched) {
   const TrialResult r = run("bump-allowed.yaml");
   EXPECT_EQ(r.outcome, Outcome::Success) << r.reason;
