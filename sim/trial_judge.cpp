@@ -18,6 +18,9 @@ using namespace scenario;
 
 /// A can counts as standing while its tilt stays below this.
 constexpr double kUprightTilt_rad = 10.0 * M_PI / 180.0;
+/// ... and as set down once it moves slower than this (chosen: a can released from the hand
+/// falls faster within a few milliseconds; one resting on a support jitters far slower).
+constexpr double kResting_mps = 0.02;
 /// The grab zone (4.4): 3" across the arm's plane, 12" along it.
 constexpr double kGrabZoneHalfWidth_m = 1.5 * 0.0254;
 constexpr double kGrabZoneHalfLength_m = 6.0 * 0.0254;
@@ -114,7 +117,7 @@ std::optional<std::string> Judge::unmet() {
     if (const auto* held = std::get_if<CanHeld>(&c)) {
       if (!canHeld(*held)) return "no can held " + std::to_string(held->min_lift_m) + " m up";
     } else if (const auto* area = std::get_if<CanInArea>(&c)) {
-      if (!canInArea(*area)) return "no can standing in the area";
+      if (!canInArea(*area)) return "no can set down in the area";
     } else if (const auto* robot = std::get_if<RobotInArea>(&c)) {
       const auto pose = sim_.body().basePose();
       const auto [lo, hi] = bounds(sim_.world().def(), robot->min_m, robot->max_m);
@@ -151,7 +154,9 @@ bool Judge::canInArea(const CanInArea& c) const {
   const auto& cans = sim_.world().cans();
   for (std::size_t i = 0; i < cans.size(); ++i) {
     const btVector3 p = cans[i].body->getWorldTransform().getOrigin();
-    if (inside({p.x(), p.y()}, lo, hi) && Simulation::tilt(cans[i]) < kUprightTilt_rad && !betweenJaws(i)) return true;
+    const bool resting = cans[i].body->getLinearVelocity().length() < kResting_mps;
+    if (inside({p.x(), p.y()}, lo, hi) && Simulation::tilt(cans[i]) < kUprightTilt_rad && resting && !betweenJaws(i))
+      return true;
   }
   return false;
 }
