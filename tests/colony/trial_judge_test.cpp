@@ -6,6 +6,7 @@
 #include <set>
 
 #include "sim/input_error.hpp"
+#include "sim/trial_judge.hpp"
 #include "sim/trial.hpp"
 #include "sim_fixtures.hpp"
 
@@ -61,6 +62,23 @@ TEST(TrialJudge, OnlyACanSetDownCountsAsInTheArea) {
   const TrialResult set_down = run("can-set-down.yaml");
   EXPECT_EQ(set_down.outcome, Outcome::Success) << set_down.reason;
   EXPECT_LT(set_down.sim_time_s, 0.1);
+}
+
+// A can let go of above the area is not set down while it still moves: standing on a post in
+// the area it counts; given 0.1 m/s (five times the 0.02 m/s at which a can counts as at rest)
+// it does not.
+TEST(TrialJudge, ACanStillMovingIsNotSetDown) {
+  auto w = test::emptyWorld();
+  test::addBox(w, "post", {1.0, 0.0, 0.1}, {0.2, 0.2, 0.2});
+  test::addCan(w, "can", {1.0, 0.0, 0.2});
+  test::Rig rig(std::move(w));
+  rig.run({}, 0.5);
+  scenario::ScenarioDef def;
+  def.success.push_back(scenario::CanInArea{Eigen::Vector2d(0.8, -0.2), Eigen::Vector2d(1.2, 0.2)});
+  Judge judge(def, *rig.sim);
+  EXPECT_FALSE(judge.unmet()) << *judge.unmet();
+  rig.sim->world().cans().at(0).body->setLinearVelocity(btVector3(0.1, 0.0, 0.0));
+  EXPECT_TRUE(judge.unmet());
 }
 
 TEST(TrialJudge, AnExceptedObjectMayBeTouched) {
