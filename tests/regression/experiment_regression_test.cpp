@@ -69,6 +69,14 @@ TEST(Regression, TheArmGraspsInNineOfTenTrialsOverItsThreeEnvironments) {
   expectReportRateWithin(kReportRate, successes, trials);
 }
 
+// The table set-up with every level on, as the collection task grasps (ALIGN and APPROACH aim
+// the base, TUCK holds the arm until they are done). The report gives no rate; the scenario's
+// baseline is the measured 7 of 10. This fails when 0.7 lies above a rerun's interval, as at 4
+// of 10 or fewer: 4.7% odds by chance at a true 0.7.
+TEST(Regression, TheWholeColonyGraspsOnTheTableAtItsBaselineRate) {
+  expectScenarioMatchesReport("scenarios/experiments/arm-table-colony.yaml", 0.7, 10);
+}
+
 // Report 4.4, figure 4-19: visual centering put the can in the grab zone in 70% of 10 trials.
 TEST(Regression, CenteringPutsTheCanInTheGrabZoneInSevenOfTenTrials) {
   expectScenarioMatchesReport("scenarios/experiments/centering.yaml", 0.7, 10);
