@@ -4,8 +4,8 @@
 // sample, and runs the striper's disparity lines through the LOVP chain (4.2) so that its
 // report arrives on `can_sighting` once per sweep.
 //
-// Two wires are computed here from successive samples, as the mutant and base boards did: the
-// arm's motion predicate (3.5) and the base's direction of motion (3.6).
+// Three wires are computed here from successive samples, as the mutant and base boards did: the
+// arm's motion predicate (3.5), the base's direction of motion (3.6) and of turning (4.3).
 
 #include <numbers>
 #include <optional>

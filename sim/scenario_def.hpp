@@ -40,9 +40,9 @@ struct ScriptStep {
 struct CanHeld {
   double min_lift_m = 0.05;
 };
-/// Some can is set down: it stands upright (tilt under 10 degrees) at rest, out of the jaws, with its
-/// centre inside the rectangle, or inside the world's home area when no rectangle is given
-/// (5.3: "the can set down in the home area"; a can carried over the area does not count).
+/// Some can is set down: it stands upright (tilt under 10 degrees) at rest, out of the jaws,
+/// with its centre inside the rectangle, or inside the world's home area when no rectangle is
+/// given (5.3: "the can set down in the home area"; a can carried over the area does not count).
 struct CanInArea {
   std::optional<Eigen::Vector2d> min_m, max_m;
 };
