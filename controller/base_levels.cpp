@@ -198,20 +198,33 @@ ModuleDef stare() {
               }};
 }
 
+/// More of the merged IR map's positions see something on the robot's left than on its right.
+bool moreOnLeft(const InputPorts& in) {
+  const std::optional<ir_map::Map> map = mergedRing(in);
+  if (!map) return false;
+  int balance = 0;
+  for (int i = 0; i < ir_map::kPositions; ++i)
+    if (ir_map::occupied(*map, i)) balance += ir_map::onLeft(i) ? 1 : -1;
+  return balance > 0;
+}
+
 /// TAIL "watches for the hand to be in the parked position with the fingers closed. When this
 /// first occurs [rising edge], TAIL directs the robot to ballistically turn around to face the
-/// opposite direction" (kTailTurn_ns of turning; left, chosen). Once per closure: "it is only on
-/// the initial closure that the robot turns around" (5.3), so an arm that leaves home and parks
-/// again while LOST holds the fingers shut does not turn the robot once more. The "parked_closed"
-/// delay latches (its input reads its own last value) from the first parked-closed run until the
-/// fingers open.
+/// opposite direction" (kTailTurn_ns of turning). The report gives no direction: TAIL turns away
+/// from the side where the IR rings see more at the turn's start (timer "wall_left"; left when
+/// even, chosen), because the parked hand and its can stand out in front of the body, and a turn
+/// toward the wall being followed swept them into it. Once per closure: "it is only on the
+/// initial closure that the robot turns around" (5.3), so an arm that leaves home and parks
+/// again while LOST holds the fingers shut does not turn the robot once more. The
+/// "parked_closed" delay latches (its input reads its own last value) from the first
+/// parked-closed run until the fingers open.
 ModuleDef tail() {
   const auto parkedClosed = [](const InputPorts& in) {
     return where(in, &arm_space::Predicates::at_home) && fingersClosed(in);
   };
   return {.name = "TAIL",
           .board = "seek",
-          .inputs = {std::string(s::kHandPosition), std::string(s::kFingerSeparation)},
+          .inputs = {std::string(s::kHandPosition), std::string(s::kFingerSeparation), std::string(s::kIrRings)},
           .outputs = {rotatePort()},
           .mode = ModeMemoryDef{.initiation =
                                     [parkedClosed](const InputPorts& in) {
@@ -225,8 +238,17 @@ ModuleDef tail() {
                           [parkedClosed](const InputPorts& in) {
                             return fingersClosed(in) && (in.timer("parked_closed") || parkedClosed(in));
                           },
-                      .preset_ns = kTailLatch_ns}},
-          .transfer = [](const InputPorts&, OutputPorts& out) { out.send("rotate", kTurnLeft); }};
+                      .preset_ns = kTailLatch_ns},
+                     {.name = "wall_left",
+                      .input =
+                          [parkedClosed](const InputPorts& in) {
+                            return parkedClosed(in) && !in.timer("parked_closed") && moreOnLeft(in);
+                          },
+                      .preset_ns = kTailTurn_ns,
+                      .trigger = Trigger::RisingEdge}},
+          .transfer = [](const InputPorts& in, OutputPorts& out) {
+            out.send("rotate", in.timer("wall_left") ? kTurnRight : kTurnLeft);
+          }};
 }
 
 // ---- Lock (4.3) -----------------------------------------------------------------------------

@@ -185,6 +185,16 @@ TEST_F(Behaviors, TailTurnsTheRobotRoundOncePerClosureWhenTheHandIsParkedClosed)
   EXPECT_EQ(said("TAIL.rotate", hold(closed, 2 * s)), "left");
 }
 
+// The parked hand and its can stand out in front: TAIL turns away from the side where the rings
+// see more (a wall on the left, positions 3 to 6: a right turn), and keeps that direction for
+// the whole turn even when the wall leaves the map as the robot turns.
+TEST_F(Behaviors, TailTurnsAwayFromTheWallBesideIt) {
+  Senses closed{.finger_separation_m = 0.06, .rings = bottom({3, 4, 5, 6})};
+  EXPECT_EQ(said("TAIL.rotate", hold(closed, 2 * s)), "right");
+  closed.rings = {};
+  EXPECT_EQ(said("TAIL.rotate", hold(closed, 2 * s)), "right");
+}
+
 // ---- Lock (4.3) -----------------------------------------------------------------------------
 
 TEST_F(Behaviors, TuckFreezesTheArmWhileTheBaseMovesAndForAWhileAfter) {
