@@ -198,16 +198,6 @@ ModuleDef stare() {
               }};
 }
 
-/// More of the merged IR map's positions see something on the robot's left than on its right.
-bool moreOnLeft(const InputPorts& in) {
-  const std::optional<ir_map::Map> map = mergedRing(in);
-  if (!map) return false;
-  int balance = 0;
-  for (int i = 0; i < ir_map::kPositions; ++i)
-    if (ir_map::occupied(*map, i)) balance += ir_map::onLeft(i) ? 1 : -1;
-  return balance > 0;
-}
-
 /// TAIL "watches for the hand to be in the parked position with the fingers closed. When this
 /// first occurs [rising edge], TAIL directs the robot to ballistically turn around to face the
 /// opposite direction" (kTailTurn_ns of turning). The report gives no direction: TAIL turns away
@@ -242,7 +232,8 @@ ModuleDef tail() {
                      {.name = "wall_left",
                       .input =
                           [parkedClosed](const InputPorts& in) {
-                            return parkedClosed(in) && !in.timer("parked_closed") && moreOnLeft(in);
+                            const std::optional<ir_map::Map> map = mergedRing(in);
+                            return parkedClosed(in) && !in.timer("parked_closed") && map && ir_map::moreOnLeft(*map);
                           },
                       .preset_ns = kTailTurn_ns,
                       .trigger = Trigger::RisingEdge}},

@@ -1,6 +1,7 @@
 #include "controller/ir_map.hpp"
 
 #include <algorithm>
+#include <bit>
 
 #include "controller/behavior_constants.hpp"
 #include "controller/two_wire.hpp"
@@ -87,6 +88,11 @@ std::optional<RotationWires> hug(Map map) {
   const std::optional<int> object = nearestAhead(map, 3);
   if (!object) return std::nullopt;
   return toward(*object);
+}
+
+bool moreOnLeft(Map map) {
+  constexpr Map kLeft = (1U << (kPositions / 2)) - 1;  // positions 0..7 (onLeft)
+  return std::popcount(static_cast<Map>(map & kLeft)) > std::popcount(static_cast<Map>(map & ~kLeft));
 }
 
 }  // namespace herbert::controller::ir_map

@@ -75,4 +75,7 @@ RotationWires veer(Map map);
 /// on a tie (chosen); nothing there: nothing.
 std::optional<RotationWires> hug(Map map);
 
+/// More positions see something on the robot's left than on its right (TAIL's side, 4.3).
+bool moreOnLeft(Map map);
+
 }  // namespace herbert::controller::ir_map
