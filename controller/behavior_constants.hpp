@@ -74,11 +74,15 @@ inline constexpr TimeNs kHomeTimeout_ns = milliseconds(60'000);
 /// TWIST "waits until it is sure that it has seen an object on one side only"; the delay must
 /// outlast BACK's pulse, which stops the hand's advance. Chosen 1.5 s.
 inline constexpr TimeNs kTwistWait_ns = milliseconds(1500);
+/// How long TWIST remembers that an IR saw the can: longer than BACK's pulse, in which the hand
+/// draws back out of the IRs' range. Chosen 1 s.
+inline constexpr TimeNs kTwistSeen_ns = milliseconds(1000);
 /// TWIST's monostable governs "the maximum turn the module can make". The turn wanted is about
 /// 3 degrees ("on the order of one inch at a radius of 20 inches"), the least reliable turn about
-/// 5; chosen 0.25 s, 5.6 degrees at the simulated base's 22.5 deg/s before its backlash and
-/// stiction take their share; the satisfaction clause (both IRs) ends it sooner.
-inline constexpr TimeNs kTwistMaxTurn_ns = milliseconds(250);
+/// 5; chosen 0.1 s, as ALIGN's pulse: the swivel batch measured 4.0 degrees per turn (0.25 s
+/// turned 8.6, through the packets, the suppressors' hold and the base's command period); the
+/// satisfaction clause (both IRs) ends it sooner.
+inline constexpr TimeNs kTwistMaxTurn_ns = milliseconds(100);
 /// QUENCH's pair of monostables: how long each remembers that its IR was on "recently". Chosen
 /// 2 s; both expired is the "long interval in which neither IR is active" that ends QUENCH.
 inline constexpr TimeNs kQuenchRecent_ns = milliseconds(2000);

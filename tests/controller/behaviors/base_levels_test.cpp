@@ -59,11 +59,31 @@ TEST_F(Behaviors, TwistTurnsTowardAOneSidedCanAfterALongWaitForALimitedTime) {
   EXPECT_NEAR(static_cast<double>(*first("TWIST.rotate", w) - w.from), static_cast<double>(kTwistWait_ns),
               static_cast<double>(2 * kAnswer_ns));
   // ... then the left IR alone (which looks right) turns the robot right, for at most
-  // kTwistMaxTurn_ns (0.5 s), the rising edge being one event.
+  // kTwistMaxTurn_ns, the rising edge being one event.
   EXPECT_EQ(said("TWIST.rotate", w), "right");
   EXPECT_NEAR(static_cast<double>(*last("TWIST.rotate", w) - *first("TWIST.rotate", w)),
               static_cast<double>(kTwistMaxTurn_ns), static_cast<double>(kAnswer_ns));
   EXPECT_EQ(said("TWIST.rotate", hold(leftIr(), 2 * s)), "");
+}
+
+TEST_F(Behaviors, TwistStillTurnsWhenBacksRetreatHidesTheCanForAWhile) {
+  // BACK draws the hand back for kBackPulse_ns whenever one IR alone sees the can, and the can
+  // drops out of that IR's range: the one-sided pattern comes and goes. TWIST remembers each IR
+  // for kTwistSeen_ns, so gaps shorter than that do not restart its wait, and it turns after
+  // kTwistWait_ns from the first sighting, while the left IR sees the can again (the second
+  // sighting spans 1.2 to 2.1 s, the wait ends between 1.5 s and two board periods later).
+  const TimeNs on = 900 * ms, off = 300 * ms;
+  static_assert(off + kAnswer_ns < kTwistSeen_ns, "the gaps must be shorter than TWIST's memory");
+  const TimeNs start = now_;
+  for (int k = 0; k < 3; ++k) {
+    hold(leftIr(), on);
+    hold(armOut(), off);
+  }
+  const Window w{start, now_};
+  ASSERT_TRUE(first("TWIST.rotate", w).has_value());  // a wait for 1.5 s of unbroken sighting never ends
+  EXPECT_NEAR(static_cast<double>(*first("TWIST.rotate", w) - start), static_cast<double>(kTwistWait_ns),
+              static_cast<double>(2 * kAnswer_ns));
+  EXPECT_EQ(said("TWIST.rotate", w).substr(0, 5), "right");
 }
 
 TEST_F(Behaviors, TwistStopsWhenBothSeeTheCanOrWhenItIsLost) {
