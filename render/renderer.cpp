@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "render/view_volume.hpp"
+
 namespace herbert::render {
 namespace {
 
@@ -66,6 +68,7 @@ GLuint compile(GLenum kind, const char* source) {
 struct GpuMesh {
   GLuint buffer = 0;
   GLsizei vertices = 0;
+  BoundingSphere bounds;
 };
 
 }  // namespace
@@ -156,6 +159,7 @@ int Renderer::addMesh(const MeshData& mesh) {
   }
   GpuMesh gpu;
   gpu.vertices = static_cast<GLsizei>(mesh.positions.size());
+  gpu.bounds = boundingSphere(mesh);
   glGenBuffers(1, &gpu.buffer);
   glBindBuffer(GL_ARRAY_BUFFER, gpu.buffer);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)), interleaved.data(),
@@ -199,9 +203,11 @@ void Renderer::render(const Scene& scene, const Camera& camera, const Passes& pa
   glUniform3fv(s.u_to_light, 1, to_light.data());
   glEnableVertexAttribArray(0);
   glEnableVertexAttribArray(1);
+  const ViewVolume seen(camera);
   for (std::size_t i = 0; i < scene.instances.size(); ++i) {
     const Instance& instance = scene.instances[i];
     const GpuMesh& mesh = s.meshes.at(static_cast<std::size_t>(instance.mesh));
+    if (!seen.mayContain(instance.pose * mesh.bounds.centre_m, mesh.bounds.radius_m)) continue;
     const Eigen::Matrix4f model = instance.pose.matrix().cast<float>();
     const Eigen::Matrix3f normal_matrix = instance.pose.linear().inverse().transpose().cast<float>();
     glUniformMatrix4fv(s.u_model, 1, GL_FALSE, model.data());

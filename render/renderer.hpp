@@ -2,8 +2,8 @@
 // Draws a Scene from a Camera into off-screen buffers and reads back what Passes asks for:
 // shaded colour, depth, and per pixel the world position, normal and object id (one raster pass
 // into a float and an 8-bit colour attachment and depth; positions from depth and the pixel's
-// ray). Meshes are uploaded once (VBOs) and drawn by instance. Needs a current GlContext for
-// its whole life.
+// ray). Meshes are uploaded once (VBOs) and drawn by instance, leaving out those wholly outside
+// the camera's view (render/view_volume.hpp). Needs a current GlContext for its whole life.
 
 #include <memory>
 

@@ -1,4 +1,4 @@
-herbert_test(render_tests render render_test.cpp)
+herbert_test(render_tests render render_test.cpp view_volume_test.cpp)
 target_link_libraries(render_tests PRIVATE herbert::render)
 
 # The H.264 writer and the trial's video recorder, checked by decoding what they wrote; two GL
