@@ -62,6 +62,25 @@ bool mayGlare(const Eigen::Vector3f& x, const Eigen::Vector3f& n, const Eigen::V
   return any != 0;
 }
 
+/// A run's pieces span at most this many steps between neighbouring pixels (chosen: a test of
+/// a piece's bounds costs about what two of its steps do, and most pieces are clear of a sheet).
+constexpr int kRunSteps = 16;
+
+/// Whether every point in the box [lo, hi] (an object's frame) lies strictly on one side of the
+/// plane (n, w) as deflect computes it, in float: n.x x + n.y y + n.z z + w. Exactly, over the
+/// box, that is its value at the centre plus or minus |n| times the half extents; the float sum
+/// is off from it by under 2.4e-7 (4 units of 2^-24) of its terms' magnitudes, so with a margin
+/// of 1e-6 of those every point's float distance has the box's sign, and no step between two of
+/// them crosses the sheet.
+bool sheetClear(const Eigen::Vector4f& plane, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
+  const Eigen::Vector3d n = plane.head<3>().cast<double>(), a = n.cwiseAbs();
+  const Eigen::Vector3d centre = 0.5 * (lo.cast<double>() + hi.cast<double>());
+  const Eigen::Vector3d half = 0.5 * (hi.cast<double>() - lo.cast<double>());
+  const double at_centre = n.dot(centre) + plane.w(), spread = a.dot(half);
+  const double margin = 1e-6 * (a.dot(centre.cwiseAbs() + half) + std::abs(static_cast<double>(plane.w())));
+  return at_centre - spread > margin || at_centre + spread < -margin;
+}
+
 }  // namespace
 
 /// The OpenGL side: its own context, the renderer and the world mirrored into it. Built at the
@@ -97,9 +116,14 @@ struct LightStriper::Views {
   std::vector<float> glare;             ///< a lamp's highlight, in units of the threshold
   std::vector<Eigen::Isometry3f> to_local;  ///< world to each instance's frame at the last render
   /// Per wide scan line, bottom up: the runs of pixels joined into one surface (first and last
-  /// pixel), those of line c at runs[first_run[c]] up to runs[first_run[c + 1]].
+  /// pixel), those of line c at runs[first_run[c]] up to runs[first_run[c + 1]]. A long run is
+  /// cut into pieces of at most kRunSteps steps, each beginning where the one before ends, so
+  /// every step between neighbours is in one piece; with its points' bounds in the object's
+  /// frame, a piece the sheet passes clear of is skipped whole.
   struct Run {
-    int first, last;
+    int first = 0, last = 0;
+    /// Bounds of its pixels' points in the object's frame.
+    Eigen::Vector3f min = Eigen::Vector3f::Zero(), max = Eigen::Vector3f::Zero();
   };
   std::vector<Run> runs;
   std::vector<int> first_run;
@@ -361,11 +385,20 @@ void LightStriper::renderViews(const Simulation& sim) {
     for (int r = 0; r + 1 < h; ++r) {
       const std::size_t i = column + r;
       if (!v.joined[i]) continue;
-      if (r > 0 && v.joined[i - 1]) {
+      if (r > 0 && v.joined[i - 1] && v.runs.back().last - v.runs.back().first < kRunSteps) {
         v.runs.back().last = r + 1;
       } else {
         v.runs.push_back({r, r + 1});
       }
+    }
+    for (std::size_t k = static_cast<std::size_t>(v.first_run.back()); k < v.runs.size(); ++k) {
+      Views::Run& run = v.runs[k];
+      const std::size_t first = column + run.first, end = column + run.last + 1;
+      const auto [x_lo, x_hi] = std::minmax_element(v.local_x.begin() + first, v.local_x.begin() + end);
+      const auto [y_lo, y_hi] = std::minmax_element(v.local_y.begin() + first, v.local_y.begin() + end);
+      const auto [z_lo, z_hi] = std::minmax_element(v.local_z.begin() + first, v.local_z.begin() + end);
+      run.min = {*x_lo, *y_lo, *z_lo};
+      run.max = {*x_hi, *y_hi, *z_hi};
     }
     v.first_run.push_back(static_cast<int>(v.runs.size()));
     // The first narrow highlight up the line (a wide glare is ambient light, 4.1).
@@ -437,6 +470,7 @@ vision::DisparityLine LightStriper::deflect(const Simulation& sim) {
       const int end = std::min(run.last, last);
       const auto o = static_cast<std::size_t>(v.object[column + static_cast<std::size_t>(run.first)]);
       const Eigen::Vector4f& plane = v.plane[o];
+      if (sheetClear(plane, run.min, run.max)) continue;
       for (int r = run.first; r <= end; ++r) {
         const std::size_t i = column + r;
         v.distance[static_cast<std::size_t>(r)] =
