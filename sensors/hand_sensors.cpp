@@ -49,7 +49,7 @@ bool HandSensors::fingerBeamBroken(const btCollisionWorld& world, const robot::R
   const double half = body.jointPosition(arm::kJawJoint) - def_.finger_beam_inset_m;  // a jaw's travel is half the opening
   if (half <= 0.0) return false;
   const Eigen::Vector3d across = beam.linear() * Eigen::Vector3d::UnitX();
-  return castWorldRay(world, beam.translation() - half * across, beam.translation() + half * across).has_value();
+  return worldRayBlocked(world, beam.translation() - half * across, beam.translation() + half * across);
 }
 
 std::array<double, 4> HandSensors::tipForces(btCollisionWorld& world, const robot::RobotBody& body,

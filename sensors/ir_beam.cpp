@@ -45,6 +45,17 @@ struct WorldOnlyRay : btCollisionWorld::ClosestRayResultCallback {
   }
 };
 
+/// The same ray stopped at the first world object it meets: whether one lies along it, not which
+/// is nearest (a fraction of 0 makes Bullet test no further object or triangle).
+struct AnyWorldHit : WorldOnlyRay {
+  using WorldOnlyRay::WorldOnlyRay;
+  btScalar addSingleResult(btCollisionWorld::LocalRayResult& result, bool) override {
+    m_collisionObject = result.m_collisionObject;
+    m_closestHitFraction = 0;
+    return 0;
+  }
+};
+
 /// The world objects whose bounds meet a box: one broadphase query stands in for the
 /// traversal each of a beam's rays would make.
 struct Candidates : btBroadphaseAabbCallback {
@@ -101,7 +112,7 @@ double glare(const btCollisionWorld& world, const std::vector<world::LightDef>& 
     const double off_axis = std::acos(std::clamp(to_lamp.dot(axis) / d, -1.0, 1.0));
     const double acceptance = std::exp(-std::pow(off_axis / def.lamp_acceptance_rad, 2));
     if (acceptance < 1e-3) continue;
-    if (castWorldRay(world, origin, lamp.at_m)) continue;  // hidden behind something
+    if (worldRayBlocked(world, origin, lamp.at_m)) continue;  // hidden behind something
     sum += def.lamp_gain * lamp.intensity * lamp.ir_fraction * acceptance / (d * d);
   }
   return sum;
@@ -125,6 +136,13 @@ std::optional<RayHit> castWorldRay(const btCollisionWorld& world, const Eigen::V
   WorldOnlyRay ray(a, b);
   world.rayTest(a, b, ray);
   return ray.result();
+}
+
+bool worldRayBlocked(const btCollisionWorld& world, const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  const btVector3 a = toBt(from), b = toBt(to);
+  AnyWorldHit ray(a, b);
+  world.rayTest(a, b, ray);
+  return ray.hasHit();
 }
 
 IrEcho castIrBeam(const btCollisionWorld& world, const std::vector<world::Material>& materials,

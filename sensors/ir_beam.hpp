@@ -64,5 +64,8 @@ struct RayHit {
 };
 std::optional<RayHit> castWorldRay(const btCollisionWorld& world, const Eigen::Vector3d& from,
                                    const Eigen::Vector3d& to);
+/// Whether castWorldRay would find a hit, stopping at the first object met (a lamp's line of
+/// sight, the finger beam: cheaper where something is in the way).
+bool worldRayBlocked(const btCollisionWorld& world, const Eigen::Vector3d& from, const Eigen::Vector3d& to);
 
 }  // namespace herbert::sensors

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "sensors/ir_beam.hpp"
 #include "sensors/ir_ring.hpp"
 #include "sensors/sensor_maps.hpp"
 #include "sensors/sensor_names.hpp"
@@ -186,6 +187,25 @@ TEST(IrRing, BrightIncandescentLampTriggersTheSensorFacingIt) {
   EXPECT_FALSE(ring.sampleOne(8, world, rig.def.materials, {lamp}, base, nullptr).detected);
   lamp.ir_fraction = 0.0;
   EXPECT_FALSE(ring.sampleOne(0, world, rig.def.materials, {lamp}, base, nullptr).detected);
+}
+
+// A lamp's line of sight stops at the first object met: it is blocked exactly where the ray
+// that finds the nearest hit finds one, here over a fan of segments through the office's walls,
+// furniture and cans from the robot's start.
+TEST(IrRing, BlockedRayAgreesWithTheNearestHit) {
+  test::Rig rig(world::loadWorld(test::sourcePath("worlds/office.yaml")), {2.2, 9.4, 0});
+  const auto& world = rig.sim->physics().dynamics();
+  int blocked = 0, clear = 0;
+  for (double heading = 0; heading < 2 * std::numbers::pi; heading += 2 * kDeg) {
+    for (const double rise : {-0.2, 0.0, 0.3, 1.0}) {
+      const Eigen::Vector3d from(2.2, 9.4, 0.3), to = from + 4 * Eigen::Vector3d(std::cos(heading), std::sin(heading), rise);
+      const bool any = worldRayBlocked(world, from, to);
+      EXPECT_EQ(any, castWorldRay(world, from, to).has_value()) << heading << " " << rise;
+      ++(any ? blocked : clear);
+    }
+  }
+  EXPECT_GT(blocked, 0);
+  EXPECT_GT(clear, 0);
 }
 
 }  // namespace
