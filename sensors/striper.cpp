@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "render/gl_context.hpp"
@@ -45,21 +46,63 @@ constexpr double kNegligibleGlare = 1e-30;
 /// cosines) must never fail a pixel the exact double test passes.
 constexpr float kLobeSlack = 1e-3f;
 
-/// Whether some lamp might lie within `least` (a cosine) of the eye's direction mirrored in the
-/// surface at `x` with normal `n`: (m.L)^2 >= least^2 |L|^2 with m.L > 0, in float and with
-/// kLobeSlack, so it holds wherever the exact test does (which also asks n.L > 0).
-bool mayGlare(const Eigen::Vector3f& x, const Eigen::Vector3f& n, const Eigen::Vector3f& eye, const std::vector<float>& lx,
-              const std::vector<float>& ly, const std::vector<float>& lz, double least) {
-  const Eigen::Vector3f e = (eye - x).normalized();
-  const Eigen::Vector3f m = 2 * n.dot(e) * n - e;
-  const float least2 = static_cast<float>(least * least) * (1 - kLobeSlack);
-  int any = 0;
-  for (std::size_t k = 0; k < lx.size(); ++k) {
-    const float dx = lx[k] - x.x(), dy = ly[k] - x.y(), dz = lz[k] - x.z();
-    const float ml = m.x() * dx + m.y() * dy + m.z() * dz;
-    any |= static_cast<int>(ml > 0) & static_cast<int>(ml * ml >= least2 * (dx * dx + dy * dy + dz * dz));
+/// The first glare test of one frame row, its pixels side by side (scratch, reused).
+struct GlareLanes {
+  std::vector<float> x, y, z;     ///< the point
+  std::vector<float> mx, my, mz;  ///< the eye's direction mirrored in the surface there
+  std::vector<float> least2;      ///< the material's least lobe squared, less kLobeSlack; +inf: none
+  std::vector<float> ex, ey, ez, length;  ///< toward the eye
+  std::vector<float> twice;               ///< twice the normal's cosine to the eye
+  std::vector<std::int32_t> any;
+};
+
+/// For every pixel of frame row `row`, whether some lamp (at lx, ly, lz) might lie within its
+/// material's least lobe (a cosine, `least2_of` per instance as in GlareLanes::least2) of the
+/// eye's direction mirrored in the surface: (m.L)^2 >= least^2 |L|^2 with m.L > 0, in float and
+/// with kLobeSlack, so it holds wherever the exact test does (which also asks n.L > 0). The
+/// lamps are the outer loop and the pixels the inner, so the compiler tests four pixels at once.
+void mayGlare(const render::Frame& f, int row, const Eigen::Vector3f& eye, const std::vector<float>& least2_of,
+              const std::vector<float>& lx, const std::vector<float>& ly, const std::vector<float>& lz, GlareLanes& g,
+              std::uint8_t* out) {
+  const auto w = static_cast<std::size_t>(f.width_px);
+  for (auto* lane : {&g.x, &g.y, &g.z, &g.mx, &g.my, &g.mz, &g.least2, &g.ex, &g.ey, &g.ez, &g.length, &g.twice})
+    lane->resize(w);
+  g.any.assign(w, 0);
+  for (std::size_t c = 0; c < w; ++c) {
+    const std::size_t p = f.index(static_cast<int>(c), row);
+    g.x[c] = f.position_m[p].x();
+    g.y[c] = f.position_m[p].y();
+    g.z[c] = f.position_m[p].z();
+    g.mx[c] = f.normal[p].x();  // the normal, until it is mirrored below
+    g.my[c] = f.normal[p].y();
+    g.mz[c] = f.normal[p].z();
+    g.least2[c] = f.object[p] < 0 ? std::numeric_limits<float>::infinity() : least2_of[static_cast<std::size_t>(f.object[p])];
   }
-  return any != 0;
+  // The eye's direction, mirrored: Eigen's arrays run it four pixels at a time (roots included).
+  using Lanes = Eigen::Map<Eigen::ArrayXf>;
+  const auto lanes = [&](std::vector<float>& v) { return Lanes(v.data(), static_cast<Eigen::Index>(w)); };
+  Lanes ex = lanes(g.ex), ey = lanes(g.ey), ez = lanes(g.ez), length = lanes(g.length), twice = lanes(g.twice);
+  Lanes mx = lanes(g.mx), my = lanes(g.my), mz = lanes(g.mz);
+  ex = eye.x() - lanes(g.x);
+  ey = eye.y() - lanes(g.y);
+  ez = eye.z() - lanes(g.z);
+  length = (ex * ex + ey * ey + ez * ez).sqrt();
+  ex /= length;
+  ey /= length;
+  ez /= length;
+  twice = 2 * (mx * ex + my * ey + mz * ez);
+  mx = twice * mx - ex;
+  my = twice * my - ey;
+  mz = twice * mz - ez;
+  for (std::size_t k = 0; k < lx.size(); ++k) {
+    const float at_x = lx[k], at_y = ly[k], at_z = lz[k];
+    for (std::size_t c = 0; c < w; ++c) {
+      const float dx = at_x - g.x[c], dy = at_y - g.y[c], dz = at_z - g.z[c];
+      const float ml = g.mx[c] * dx + g.my[c] * dy + g.mz[c] * dz;
+      g.any[c] |= static_cast<int>(ml > 0) & static_cast<int>(ml * ml >= g.least2[c] * (dx * dx + dy * dy + dz * dz));
+    }
+  }
+  for (std::size_t c = 0; c < w; ++c) out[c] = static_cast<std::uint8_t>(g.any[c] != 0);
 }
 
 /// A run's pieces span at most this many steps between neighbouring pixels (chosen: a test of
@@ -114,6 +157,8 @@ struct LightStriper::Views {
   std::vector<std::int32_t> object;
   std::vector<std::uint8_t> joined;     ///< pixel and the next one up lie on one surface
   std::vector<float> glare;             ///< a lamp's highlight, in units of the threshold
+  std::vector<std::uint8_t> may_glare;  ///< per frame pixel (row-major): the first glare test passed
+  GlareLanes glare_lanes;
   std::vector<Eigen::Isometry3f> to_local;  ///< world to each instance's frame at the last render
   /// Per wide scan line, bottom up: the runs of pixels joined into one surface (first and last
   /// pixel), those of line c at runs[first_run[c]] up to runs[first_run[c + 1]]. A long run is
@@ -325,6 +370,17 @@ void LightStriper::renderViews(const Simulation& sim) {
     lamp_z.push_back(static_cast<float>(lamp.at_m.z()));
   }
   const Eigen::Vector3f eye_f = eye.cast<float>();
+  std::vector<float> least2_of(scene.instances.size());
+  for (std::size_t k = 0; k < least2_of.size(); ++k) {
+    const double least = min_lobe[static_cast<std::size_t>(scene.instances[k].material)];
+    // A lobe is at most 1: where a material's least lobe to glare is above that, no lamp can
+    // make a highlight on it.
+    least2_of[k] = least > 1 ? std::numeric_limits<float>::infinity()
+                             : static_cast<float>(least * least) * (1 - kLobeSlack);
+  }
+  v.may_glare.resize(n);
+  for (int r = 0; r < h; ++r)
+    mayGlare(f, r, eye_f, least2_of, lamp_x, lamp_y, lamp_z, v.glare_lanes, &v.may_glare[f.index(0, r)]);
   // The frame is row-major and the views column-major (a scan line a column): blocks of
   // kTile columns read the frame in runs and keep the columns they write in cache.
   constexpr int kTile = 16;
@@ -342,10 +398,7 @@ void LightStriper::renderViews(const Simulation& sim) {
         v.local_normal[i] = v.to_local[o].linear() * f.normal[src];
         const auto material = static_cast<std::size_t>(scene.instances[o].material);
         v.reflectance[i] = static_cast<float>(diffuse[material] * v.filter[i]);
-        // A lobe is at most 1: where a material's least lobe to glare is above that, no lamp
-        // can make a highlight on it.
-        if (min_lobe[material] > 1) continue;
-        if (!mayGlare(f.position_m[src], f.normal[src], eye_f, lamp_x, lamp_y, lamp_z, min_lobe[material])) continue;
+        if (!v.may_glare[src]) continue;
         const Eigen::Vector3d x = f.position_m[src].cast<double>(), normal = f.normal[src].cast<double>();
         const Eigen::Vector3d to_eye = (eye - x).normalized();
         // A lamp mirrored toward the camera (in units of the detection threshold). The lobe of
