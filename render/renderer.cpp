@@ -87,6 +87,7 @@ struct Renderer::Impl {
   };
   std::vector<Framebuffer> framebuffers;
   std::vector<float> rgba;  ///< read-back scratch, kept between frames
+  std::vector<double> lefts;  ///< per column: the ray's leftward slope (scratch)
 
   const Framebuffer& framebuffer(int width, int height);
 };
@@ -232,11 +233,13 @@ void Renderer::render(const Scene& scene, const Camera& camera, const Passes& pa
   if (passes.depth || passes.geometry) {
     frame.depth_m.resize(pixels);
     glReadPixels(0, 0, camera.width_px, camera.height_px, GL_DEPTH_COMPONENT, GL_FLOAT, frame.depth_m.data());
-    for (float& d : frame.depth_m) {
-      // window depth 0..1 back to the forward distance of the eye-space point
-      d = d >= 1.0f ? std::numeric_limits<float>::infinity()
-                    : static_cast<float>(2 * n * f / ((f + n) - (2.0 * d - 1.0) * (f - n)));
-    }
+    // Window depth 0..1 back to the forward distance of the eye-space point, in Eigen's arrays
+    // (two pixels at a time; the same operations on each as one at a time).
+    Eigen::Map<Eigen::ArrayXf> depth(frame.depth_m.data(), static_cast<Eigen::Index>(pixels));
+    const double twice_nf = 2 * n * f, sum = f + n, difference = f - n;
+    depth = (depth < 1.0f)
+                .select((twice_nf / (sum - (2.0 * depth.cast<double>() - 1.0) * difference)).cast<float>(),
+                        std::numeric_limits<float>::infinity());
   }
   if (passes.geometry) {
     rgba.resize(pixels * 4);
@@ -249,6 +252,10 @@ void Renderer::render(const Scene& scene, const Camera& camera, const Passes& pa
     const Eigen::Matrix3d rotation = camera.pose.linear();
     const Eigen::Vector3d origin = camera.pose.translation();
     const double tan_x = std::tan(camera.fov_x_rad / 2), tan_y = std::tan(camera.fov_y_rad / 2);
+    std::vector<double>& lefts = s.lefts;
+    lefts.resize(static_cast<std::size_t>(camera.width_px));
+    for (int c = 0; c < camera.width_px; ++c)
+      lefts[static_cast<std::size_t>(c)] = -(2 * (c + 0.5) / camera.width_px - 1) * tan_x;
     for (int r = 0; r < camera.height_px; ++r) {
       const double up = (2 * (r + 0.5) / camera.height_px - 1) * tan_y;
       for (int c = 0; c < camera.width_px; ++c) {
@@ -259,7 +266,7 @@ void Renderer::render(const Scene& scene, const Camera& camera, const Passes& pa
         frame.object[p] = static_cast<std::int32_t>(id + (id >= 0 ? 0.5f : -0.5f));
         frame.position_m[p] = Eigen::Vector3f::Zero();
         if (frame.object[p] < 0) continue;
-        const double d = frame.depth_m[p], left = -(2 * (c + 0.5) / camera.width_px - 1) * tan_x;
+        const double d = frame.depth_m[p], left = lefts[static_cast<std::size_t>(c)];
         frame.position_m[p] = (origin + rotation * Eigen::Vector3d(d, left * d, up * d)).cast<float>();
       }
     }
