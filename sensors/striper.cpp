@@ -109,18 +109,26 @@ void mayGlare(const render::Frame& f, int row, const Eigen::Vector3f& eye, const
 /// a piece's bounds costs about what two of its steps do, and most pieces are clear of a sheet).
 constexpr int kRunSteps = 16;
 
-/// Whether every point in the box [lo, hi] (an object's frame) lies strictly on one side of the
-/// plane (n, w) as deflect computes it, in float: n.x x + n.y y + n.z z + w. Exactly, over the
-/// box, that is its value at the centre plus or minus |n| times the half extents; the float sum
-/// is off from it by under 2.4e-7 (4 units of 2^-24) of its terms' magnitudes, so with a margin
-/// of 1e-6 of those every point's float distance has the box's sign, and no step between two of
-/// them crosses the sheet.
-bool sheetClear(const Eigen::Vector4f& plane, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
-  const Eigen::Vector3d n = plane.head<3>().cast<double>(), a = n.cwiseAbs();
-  const Eigen::Vector3d centre = 0.5 * (lo.cast<double>() + hi.cast<double>());
-  const Eigen::Vector3d half = 0.5 * (hi.cast<double>() - lo.cast<double>());
-  const double at_centre = n.dot(centre) + plane.w(), spread = a.dot(half);
-  const double margin = 1e-6 * (a.dot(centre.cwiseAbs() + half) + std::abs(static_cast<double>(plane.w())));
+/// A deflection's sheet in one instance's frame, in double for sheetClear: the float plane
+/// deflect measures distances with, n.x x + n.y y + n.z z + w, and the magnitudes of its terms.
+struct SheetBound {
+  Eigen::Vector3d normal, magnitude;  ///< n and |n|
+  double offset = 0, offset_magnitude = 0;  ///< w and |w|
+  explicit SheetBound(const Eigen::Vector4f& plane)
+      : normal(plane.head<3>().cast<double>()),
+        magnitude(normal.cwiseAbs()),
+        offset(plane.w()),
+        offset_magnitude(std::abs(offset)) {}
+};
+
+/// Whether every point in the box `centre` +- `half` (an object's frame) lies strictly on one
+/// side of the sheet as deflect computes it, in float. Exactly, over the box, the plane is its
+/// value at the centre plus or minus |n| times the half extents; the float sum is off from it by
+/// under 2.4e-7 (4 units of 2^-24) of its terms' magnitudes, so with a margin of 1e-6 of those
+/// every point's float distance has the box's sign, and no step between two of them crosses.
+bool sheetClear(const SheetBound& sheet, const Eigen::Vector3d& centre, const Eigen::Vector3d& half) {
+  const double at_centre = sheet.normal.dot(centre) + sheet.offset, spread = sheet.magnitude.dot(half);
+  const double margin = 1e-6 * (sheet.magnitude.dot(centre.cwiseAbs() + half) + sheet.offset_magnitude);
   return at_centre - spread > margin || at_centre + spread < -margin;
 }
 
@@ -167,8 +175,8 @@ struct LightStriper::Views {
   /// frame, a piece the sheet passes clear of is skipped whole.
   struct Run {
     int first = 0, last = 0;
-    /// Bounds of its pixels' points in the object's frame.
-    Eigen::Vector3f min = Eigen::Vector3f::Zero(), max = Eigen::Vector3f::Zero();
+    /// The box bounding its pixels' points in the object's frame: centre and half extents.
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero(), half = Eigen::Vector3d::Zero();
   };
   std::vector<Run> runs;
   std::vector<int> first_run;
@@ -177,6 +185,7 @@ struct LightStriper::Views {
   // Per deflection, reused: each instance's sheet plane in its own frame, and each wide scan
   // line's spot (the point now, its object, whether a highlight).
   std::vector<Eigen::Vector4f> plane;
+  std::vector<SheetBound> sheet_bounds;  ///< the same planes for skipping whole pieces of runs
   struct Spot {
     Eigen::Vector3d at;
     Eigen::Vector2d pixel;  ///< in the camera now
@@ -446,12 +455,14 @@ void LightStriper::renderViews(const Simulation& sim) {
     }
     for (std::size_t k = static_cast<std::size_t>(v.first_run.back()); k < v.runs.size(); ++k) {
       Views::Run& run = v.runs[k];
-      const std::size_t first = column + run.first, end = column + run.last + 1;
-      const auto [x_lo, x_hi] = std::minmax_element(v.local_x.begin() + first, v.local_x.begin() + end);
-      const auto [y_lo, y_hi] = std::minmax_element(v.local_y.begin() + first, v.local_y.begin() + end);
-      const auto [z_lo, z_hi] = std::minmax_element(v.local_z.begin() + first, v.local_z.begin() + end);
-      run.min = {*x_lo, *y_lo, *z_lo};
-      run.max = {*x_hi, *y_hi, *z_hi};
+      const std::size_t first = column + run.first;
+      Eigen::Vector3f lo(v.local_x[first], v.local_y[first], v.local_z[first]), hi = lo;
+      for (std::size_t i = first + 1; i <= column + run.last; ++i) {
+        lo = {std::min(lo.x(), v.local_x[i]), std::min(lo.y(), v.local_y[i]), std::min(lo.z(), v.local_z[i])};
+        hi = {std::max(hi.x(), v.local_x[i]), std::max(hi.y(), v.local_y[i]), std::max(hi.z(), v.local_z[i])};
+      }
+      run.centre = 0.5 * (lo.cast<double>() + hi.cast<double>());
+      run.half = 0.5 * (hi.cast<double>() - lo.cast<double>());
     }
     v.first_run.push_back(static_cast<int>(v.runs.size()));
     // The first narrow highlight up the line (a wide glare is ambient light, 4.1).
@@ -489,10 +500,12 @@ vision::DisparityLine LightStriper::deflect(const Simulation& sim) {
   const Eigen::Vector3d eye = v.camera.pose.translation();
   const double min_view_cos = std::cos(def_.max_view_angle_rad);
   v.plane.resize(scene.instances.size());
+  v.sheet_bounds.clear();
   for (std::size_t k = 0; k < scene.instances.size(); ++k) {
     const Eigen::Isometry3d& pose = scene.instances[k].pose;
     v.plane[k] << (pose.linear().transpose() * sheet_normal).cast<float>(),
         static_cast<float>(sheet_normal.dot(pose.translation() - origin));
+    v.sheet_bounds.emplace_back(v.plane[k]);
   }
   const double texel = kShadowFovXRad / def_.shadow_map_width_px;
   // Seen by the laser: tested as at the last render, where the depth map was made.
@@ -523,7 +536,7 @@ vision::DisparityLine LightStriper::deflect(const Simulation& sim) {
       const int end = std::min(run.last, last);
       const auto o = static_cast<std::size_t>(v.object[column + static_cast<std::size_t>(run.first)]);
       const Eigen::Vector4f& plane = v.plane[o];
-      if (sheetClear(plane, run.min, run.max)) continue;
+      if (sheetClear(v.sheet_bounds[o], run.centre, run.half)) continue;
       for (int r = run.first; r <= end; ++r) {
         const std::size_t i = column + r;
         v.distance[static_cast<std::size_t>(r)] =
