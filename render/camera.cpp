@@ -27,10 +27,21 @@ Eigen::Vector3d Camera::rayDirection(double u_px, double v_px) const {
 }
 
 std::optional<Eigen::Vector3d> Camera::project(const Eigen::Vector3d& world_point) const {
-  const Eigen::Vector3d p = pose.inverse() * world_point;
+  return Projector(*this)(world_point);
+}
+
+Projector::Projector(const Camera& camera)
+    : camera_from_world_(camera.pose.inverse()),
+      tan_x_(std::tan(camera.fov_x_rad / 2)),
+      tan_y_(std::tan(camera.fov_y_rad / 2)),
+      width_px_(camera.width_px),
+      height_px_(camera.height_px) {}
+
+std::optional<Eigen::Vector3d> Projector::operator()(const Eigen::Vector3d& world_point) const {
+  const Eigen::Vector3d p = camera_from_world_ * world_point;
   if (p.x() <= 0) return std::nullopt;
-  const double u = (1 - p.y() / p.x() / std::tan(fov_x_rad / 2)) * width_px / 2;
-  const double v = (1 + p.z() / p.x() / std::tan(fov_y_rad / 2)) * height_px / 2;
+  const double u = (1 - p.y() / p.x() / tan_x_) * width_px_ / 2;
+  const double v = (1 + p.z() / p.x() / tan_y_) * height_px_ / 2;
   return Eigen::Vector3d(u, v, p.x());
 }
 

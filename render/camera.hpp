@@ -26,4 +26,16 @@ struct Camera {
   std::optional<Eigen::Vector3d> project(const Eigen::Vector3d& world_point) const;
 };
 
+/// Camera::project for many points: the camera's inverse pose and tangents worked out once.
+class Projector {
+ public:
+  explicit Projector(const Camera& camera);
+  std::optional<Eigen::Vector3d> operator()(const Eigen::Vector3d& world_point) const;
+
+ private:
+  Eigen::Isometry3d camera_from_world_;
+  double tan_x_, tan_y_;
+  int width_px_, height_px_;
+};
+
 }  // namespace herbert::render

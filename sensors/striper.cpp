@@ -508,9 +508,10 @@ vision::DisparityLine LightStriper::deflect(const Simulation& sim) {
     v.sheet_bounds.emplace_back(v.plane[k]);
   }
   const double texel = kShadowFovXRad / def_.shadow_map_width_px;
+  const render::Projector to_laser_view(v.laser_view), to_camera(v.camera);
   // Seen by the laser: tested as at the last render, where the depth map was made.
   const auto lit = [&](const Eigen::Vector3d& x, double cos_incidence) {
-    const std::optional<Eigen::Vector3d> p = v.laser_view.project(x);
+    const std::optional<Eigen::Vector3d> p = to_laser_view(x);
     if (!p) return false;
     const int u = static_cast<int>(std::floor(p->x())), w = static_cast<int>(std::floor(p->y()));
     if (u < 0 || w < 0 || u >= v.shadow.width_px || w >= v.shadow.height_px) return false;
@@ -572,7 +573,7 @@ vision::DisparityLine LightStriper::deflect(const Simulation& sim) {
       spot = {scene.instances[static_cast<std::size_t>(v.object[i])].pose * local, Eigen::Vector2d::Zero(), v.object[i], true};
     }
     if (spot.object < 0) continue;
-    const std::optional<Eigen::Vector3d> p = v.camera.project(spot.at);
+    const std::optional<Eigen::Vector3d> p = to_camera(spot.at);
     if (p) spot.pixel = p->head<2>();
     else spot.object = -1;
   }
