@@ -156,12 +156,12 @@ struct LightStriper::Views {
   double threshold = 0.0;     ///< smallest brightness that is a spot
   // Per wide pixel, column-major (scan line c, pixel r at c * height + r):
   std::vector<float> local_x, local_y, local_z;  ///< the point in its object's frame
-  std::vector<Eigen::Vector3f> local_normal;     ///< the normal in its object's frame
-  /// Diffuse reflectance at 633 nm times the filter's transmission, rho_d T. With cos(view) /
-  /// r_camera and cos(incidence) / r_laser, taken at the deflection's own time, it makes the
+  /// Per material: diffuse reflectance at 633 nm, rho_d. With the filter's transmission T, cos(view)
+  /// / r_camera and cos(incidence) / r_laser, taken at the deflection's own time, it makes the
   /// spot's brightness (chosen model: Lambert's cosine at the laser, the patch's foreshortening
-  /// at the camera, each path's spreading).
-  std::vector<float> reflectance;
+  /// at the camera, each path's spreading). Like the normal in the object's frame, it is worked
+  /// out for a crossing's pixel only, not for every pixel at the render.
+  std::vector<double> diffuse;
   std::vector<std::int32_t> object;
   std::vector<std::uint8_t> joined;     ///< pixel and the next one up lie on one surface
   std::vector<float> glare;             ///< a lamp's highlight, in units of the threshold
@@ -327,9 +327,10 @@ void LightStriper::renderViews(const Simulation& sim) {
     v.rendered_camera_in.push_back(i.pose.inverse() * v.wide.pose);
   }
   // Per material: diffuse reflectance at 633 nm, and the share of a lamp it mirrors.
-  std::vector<double> diffuse, mirrored;
+  v.diffuse.clear();
+  std::vector<double> mirrored;
   for (const render::Material& m : scene.materials) {
-    diffuse.push_back(m.laser_reflectance * diffuseShare(m.specularity));
+    v.diffuse.push_back(m.laser_reflectance * diffuseShare(m.specularity));
     mirrored.push_back(m.specularity * def_.lamp_highlight_gain / filterTransmission(def_, 0));
   }
 
@@ -338,10 +339,8 @@ void LightStriper::renderViews(const Simulation& sim) {
   v.local_x.resize(n);
   v.local_y.resize(n);
   v.local_z.resize(n);
-  v.local_normal.resize(n);
   v.runs.clear();
   v.first_run.assign(1, 0);
-  v.reflectance.assign(n, 0);
   v.object.resize(n);
   v.joined.assign(n, 0);
   v.highlight_row.assign(static_cast<std::size_t>(w), -1);
@@ -404,10 +403,8 @@ void LightStriper::renderViews(const Simulation& sim) {
         v.local_x[i] = local.x();
         v.local_y[i] = local.y();
         v.local_z[i] = local.z();
-        v.local_normal[i] = v.to_local[o].linear() * f.normal[src];
-        const auto material = static_cast<std::size_t>(scene.instances[o].material);
-        v.reflectance[i] = static_cast<float>(diffuse[material] * v.filter[i]);
         if (!v.may_glare[src]) continue;
+        const auto material = static_cast<std::size_t>(scene.instances[o].material);
         const Eigen::Vector3d x = f.position_m[src].cast<double>(), normal = f.normal[src].cast<double>();
         const Eigen::Vector3d to_eye = (eye - x).normalized();
         // A lamp mirrored toward the camera (in units of the detection threshold). The lobe of
@@ -554,12 +551,16 @@ vision::DisparityLine LightStriper::deflect(const Simulation& sim) {
         const Eigen::Vector3d x = scene.instances[o].pose * local.cast<double>();
         const double forward = sheet_forward.dot(x - origin), lateral = sheet_side.dot(x - origin);
         if (forward <= 0 || std::abs(lateral) > fan * forward) continue;  // outside the sheet's fan
-        const std::size_t nearer = t < 0.5f ? i : j;
-        const Eigen::Vector3d normal = scene.instances[o].pose.linear() * v.local_normal[nearer].cast<double>();
+        const int nearer_row = t < 0.5f ? r : r + 1;
+        const std::size_t nearer = column + nearer_row, rendered = v.geometry.index(c, nearer_row);
+        const Eigen::Vector3f local_normal = v.to_local[o].linear() * v.geometry.normal[rendered];
+        const Eigen::Vector3d normal = scene.instances[o].pose.linear() * local_normal.cast<double>();
+        const auto reflectance = static_cast<float>(
+            v.diffuse[static_cast<std::size_t>(scene.instances[o].material)] * v.filter[nearer]);
         const Eigen::Vector3d to_laser = origin - x, to_eye = eye - x;
         const double r_laser = to_laser.norm(), r_camera = to_eye.norm();
         const double cos_incidence = std::abs(normal.dot(to_laser)) / r_laser, view_cos = normal.dot(to_eye) / r_camera;
-        if (view_cos < min_view_cos || v.reflectance[nearer] * view_cos / r_camera * cos_incidence / r_laser < v.threshold)
+        if (view_cos < min_view_cos || reflectance * view_cos / r_camera * cos_incidence / r_laser < v.threshold)
           continue;
         if (!lit(v.rendered_poses[o] * local.cast<double>(), std::max(cos_incidence, 1e-3))) continue;
         spot = {x, Eigen::Vector2d::Zero(), static_cast<std::int32_t>(o), false};
