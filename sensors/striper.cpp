@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "render/gl_context.hpp"
@@ -45,21 +46,90 @@ constexpr double kNegligibleGlare = 1e-30;
 /// cosines) must never fail a pixel the exact double test passes.
 constexpr float kLobeSlack = 1e-3f;
 
-/// Whether some lamp might lie within `least` (a cosine) of the eye's direction mirrored in the
-/// surface at `x` with normal `n`: (m.L)^2 >= least^2 |L|^2 with m.L > 0, in float and with
-/// kLobeSlack, so it holds wherever the exact test does (which also asks n.L > 0).
-bool mayGlare(const Eigen::Vector3f& x, const Eigen::Vector3f& n, const Eigen::Vector3f& eye, const std::vector<float>& lx,
-              const std::vector<float>& ly, const std::vector<float>& lz, double least) {
-  const Eigen::Vector3f e = (eye - x).normalized();
-  const Eigen::Vector3f m = 2 * n.dot(e) * n - e;
-  const float least2 = static_cast<float>(least * least) * (1 - kLobeSlack);
-  int any = 0;
-  for (std::size_t k = 0; k < lx.size(); ++k) {
-    const float dx = lx[k] - x.x(), dy = ly[k] - x.y(), dz = lz[k] - x.z();
-    const float ml = m.x() * dx + m.y() * dy + m.z() * dz;
-    any |= static_cast<int>(ml > 0) & static_cast<int>(ml * ml >= least2 * (dx * dx + dy * dy + dz * dz));
+/// The first glare test of one frame row, its pixels side by side (scratch, reused).
+struct GlareLanes {
+  std::vector<float> x, y, z;     ///< the point
+  std::vector<float> mx, my, mz;  ///< the eye's direction mirrored in the surface there
+  std::vector<float> least2;      ///< the material's least lobe squared, less kLobeSlack; +inf: none
+  std::vector<float> ex, ey, ez, length;  ///< toward the eye
+  std::vector<float> twice;               ///< twice the normal's cosine to the eye
+  std::vector<std::int32_t> any;
+};
+
+/// For every pixel of frame row `row`, whether some lamp (at lx, ly, lz) might lie within its
+/// material's least lobe (a cosine, `least2_of` per instance as in GlareLanes::least2) of the
+/// eye's direction mirrored in the surface: (m.L)^2 >= least^2 |L|^2 with m.L > 0, in float and
+/// with kLobeSlack, so it holds wherever the exact test does (which also asks n.L > 0). The
+/// lamps are the outer loop and the pixels the inner, so the compiler tests four pixels at once.
+void mayGlare(const render::Frame& f, int row, const Eigen::Vector3f& eye, const std::vector<float>& least2_of,
+              const std::vector<float>& lx, const std::vector<float>& ly, const std::vector<float>& lz, GlareLanes& g,
+              std::uint8_t* out) {
+  const auto w = static_cast<std::size_t>(f.width_px);
+  for (auto* lane : {&g.x, &g.y, &g.z, &g.mx, &g.my, &g.mz, &g.least2, &g.ex, &g.ey, &g.ez, &g.length, &g.twice})
+    lane->resize(w);
+  g.any.assign(w, 0);
+  for (std::size_t c = 0; c < w; ++c) {
+    const std::size_t p = f.index(static_cast<int>(c), row);
+    g.x[c] = f.position_m[p].x();
+    g.y[c] = f.position_m[p].y();
+    g.z[c] = f.position_m[p].z();
+    g.mx[c] = f.normal[p].x();  // the normal, until it is mirrored below
+    g.my[c] = f.normal[p].y();
+    g.mz[c] = f.normal[p].z();
+    g.least2[c] = f.object[p] < 0 ? std::numeric_limits<float>::infinity() : least2_of[static_cast<std::size_t>(f.object[p])];
   }
-  return any != 0;
+  // The eye's direction, mirrored: Eigen's arrays run it four pixels at a time (roots included).
+  using Lanes = Eigen::Map<Eigen::ArrayXf>;
+  const auto lanes = [&](std::vector<float>& v) { return Lanes(v.data(), static_cast<Eigen::Index>(w)); };
+  Lanes ex = lanes(g.ex), ey = lanes(g.ey), ez = lanes(g.ez), length = lanes(g.length), twice = lanes(g.twice);
+  Lanes mx = lanes(g.mx), my = lanes(g.my), mz = lanes(g.mz);
+  ex = eye.x() - lanes(g.x);
+  ey = eye.y() - lanes(g.y);
+  ez = eye.z() - lanes(g.z);
+  length = (ex * ex + ey * ey + ez * ez).sqrt();
+  ex /= length;
+  ey /= length;
+  ez /= length;
+  twice = 2 * (mx * ex + my * ey + mz * ez);
+  mx = twice * mx - ex;
+  my = twice * my - ey;
+  mz = twice * mz - ez;
+  for (std::size_t k = 0; k < lx.size(); ++k) {
+    const float at_x = lx[k], at_y = ly[k], at_z = lz[k];
+    for (std::size_t c = 0; c < w; ++c) {
+      const float dx = at_x - g.x[c], dy = at_y - g.y[c], dz = at_z - g.z[c];
+      const float ml = g.mx[c] * dx + g.my[c] * dy + g.mz[c] * dz;
+      g.any[c] |= static_cast<int>(ml > 0) & static_cast<int>(ml * ml >= g.least2[c] * (dx * dx + dy * dy + dz * dz));
+    }
+  }
+  for (std::size_t c = 0; c < w; ++c) out[c] = static_cast<std::uint8_t>(g.any[c] != 0);
+}
+
+/// A run's pieces span at most this many steps between neighbouring pixels (chosen: a test of
+/// a piece's bounds costs about what two of its steps do, and most pieces are clear of a sheet).
+constexpr int kRunSteps = 16;
+
+/// A deflection's sheet in one instance's frame, in double for sheetClear: the float plane
+/// deflect measures distances with, n.x x + n.y y + n.z z + w, and the magnitudes of its terms.
+struct SheetBound {
+  Eigen::Vector3d normal, magnitude;  ///< n and |n|
+  double offset = 0, offset_magnitude = 0;  ///< w and |w|
+  explicit SheetBound(const Eigen::Vector4f& plane)
+      : normal(plane.head<3>().cast<double>()),
+        magnitude(normal.cwiseAbs()),
+        offset(plane.w()),
+        offset_magnitude(std::abs(offset)) {}
+};
+
+/// Whether every point in the box `centre` +- `half` (an object's frame) lies strictly on one
+/// side of the sheet as deflect computes it, in float. Exactly, over the box, the plane is its
+/// value at the centre plus or minus |n| times the half extents; the float sum is off from it by
+/// under 2.4e-7 (4 units of 2^-24) of its terms' magnitudes, so with a margin of 1e-6 of those
+/// every point's float distance has the box's sign, and no step between two of them crosses.
+bool sheetClear(const SheetBound& sheet, const Eigen::Vector3d& centre, const Eigen::Vector3d& half) {
+  const double at_centre = sheet.normal.dot(centre) + sheet.offset, spread = sheet.magnitude.dot(half);
+  const double margin = 1e-6 * (sheet.magnitude.dot(centre.cwiseAbs() + half) + sheet.offset_magnitude);
+  return at_centre - spread > margin || at_centre + spread < -margin;
 }
 
 }  // namespace
@@ -86,20 +156,27 @@ struct LightStriper::Views {
   double threshold = 0.0;     ///< smallest brightness that is a spot
   // Per wide pixel, column-major (scan line c, pixel r at c * height + r):
   std::vector<float> local_x, local_y, local_z;  ///< the point in its object's frame
-  std::vector<Eigen::Vector3f> local_normal;     ///< the normal in its object's frame
-  /// Diffuse reflectance at 633 nm times the filter's transmission, rho_d T. With cos(view) /
-  /// r_camera and cos(incidence) / r_laser, taken at the deflection's own time, it makes the
+  /// Per material: diffuse reflectance at 633 nm, rho_d. With the filter's transmission T, cos(view)
+  /// / r_camera and cos(incidence) / r_laser, taken at the deflection's own time, it makes the
   /// spot's brightness (chosen model: Lambert's cosine at the laser, the patch's foreshortening
-  /// at the camera, each path's spreading).
-  std::vector<float> reflectance;
+  /// at the camera, each path's spreading). Like the normal in the object's frame, it is worked
+  /// out for a crossing's pixel only, not for every pixel at the render.
+  std::vector<double> diffuse;
   std::vector<std::int32_t> object;
   std::vector<std::uint8_t> joined;     ///< pixel and the next one up lie on one surface
   std::vector<float> glare;             ///< a lamp's highlight, in units of the threshold
+  std::vector<std::uint8_t> may_glare;  ///< per frame pixel (row-major): the first glare test passed
+  GlareLanes glare_lanes;
   std::vector<Eigen::Isometry3f> to_local;  ///< world to each instance's frame at the last render
   /// Per wide scan line, bottom up: the runs of pixels joined into one surface (first and last
-  /// pixel), those of line c at runs[first_run[c]] up to runs[first_run[c + 1]].
+  /// pixel), those of line c at runs[first_run[c]] up to runs[first_run[c + 1]]. A long run is
+  /// cut into pieces of at most kRunSteps steps, each beginning where the one before ends, so
+  /// every step between neighbours is in one piece; with its points' bounds in the object's
+  /// frame, a piece the sheet passes clear of is skipped whole.
   struct Run {
-    int first, last;
+    int first = 0, last = 0;
+    /// The box bounding its pixels' points in the object's frame: centre and half extents.
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero(), half = Eigen::Vector3d::Zero();
   };
   std::vector<Run> runs;
   std::vector<int> first_run;
@@ -108,6 +185,7 @@ struct LightStriper::Views {
   // Per deflection, reused: each instance's sheet plane in its own frame, and each wide scan
   // line's spot (the point now, its object, whether a highlight).
   std::vector<Eigen::Vector4f> plane;
+  std::vector<SheetBound> sheet_bounds;  ///< the same planes for skipping whole pieces of runs
   struct Spot {
     Eigen::Vector3d at;
     Eigen::Vector2d pixel;  ///< in the camera now
@@ -249,9 +327,10 @@ void LightStriper::renderViews(const Simulation& sim) {
     v.rendered_camera_in.push_back(i.pose.inverse() * v.wide.pose);
   }
   // Per material: diffuse reflectance at 633 nm, and the share of a lamp it mirrors.
-  std::vector<double> diffuse, mirrored;
+  v.diffuse.clear();
+  std::vector<double> mirrored;
   for (const render::Material& m : scene.materials) {
-    diffuse.push_back(m.laser_reflectance * diffuseShare(m.specularity));
+    v.diffuse.push_back(m.laser_reflectance * diffuseShare(m.specularity));
     mirrored.push_back(m.specularity * def_.lamp_highlight_gain / filterTransmission(def_, 0));
   }
 
@@ -260,10 +339,8 @@ void LightStriper::renderViews(const Simulation& sim) {
   v.local_x.resize(n);
   v.local_y.resize(n);
   v.local_z.resize(n);
-  v.local_normal.resize(n);
   v.runs.clear();
   v.first_run.assign(1, 0);
-  v.reflectance.assign(n, 0);
   v.object.resize(n);
   v.joined.assign(n, 0);
   v.highlight_row.assign(static_cast<std::size_t>(w), -1);
@@ -301,6 +378,17 @@ void LightStriper::renderViews(const Simulation& sim) {
     lamp_z.push_back(static_cast<float>(lamp.at_m.z()));
   }
   const Eigen::Vector3f eye_f = eye.cast<float>();
+  std::vector<float> least2_of(scene.instances.size());
+  for (std::size_t k = 0; k < least2_of.size(); ++k) {
+    const double least = min_lobe[static_cast<std::size_t>(scene.instances[k].material)];
+    // A lobe is at most 1: where a material's least lobe to glare is above that, no lamp can
+    // make a highlight on it.
+    least2_of[k] = least > 1 ? std::numeric_limits<float>::infinity()
+                             : static_cast<float>(least * least) * (1 - kLobeSlack);
+  }
+  v.may_glare.resize(n);
+  for (int r = 0; r < h; ++r)
+    mayGlare(f, r, eye_f, least2_of, lamp_x, lamp_y, lamp_z, v.glare_lanes, &v.may_glare[f.index(0, r)]);
   // The frame is row-major and the views column-major (a scan line a column): blocks of
   // kTile columns read the frame in runs and keep the columns they write in cache.
   constexpr int kTile = 16;
@@ -315,13 +403,8 @@ void LightStriper::renderViews(const Simulation& sim) {
         v.local_x[i] = local.x();
         v.local_y[i] = local.y();
         v.local_z[i] = local.z();
-        v.local_normal[i] = v.to_local[o].linear() * f.normal[src];
+        if (!v.may_glare[src]) continue;
         const auto material = static_cast<std::size_t>(scene.instances[o].material);
-        v.reflectance[i] = static_cast<float>(diffuse[material] * v.filter[i]);
-        // A lobe is at most 1: where a material's least lobe to glare is above that, no lamp
-        // can make a highlight on it.
-        if (min_lobe[material] > 1) continue;
-        if (!mayGlare(f.position_m[src], f.normal[src], eye_f, lamp_x, lamp_y, lamp_z, min_lobe[material])) continue;
         const Eigen::Vector3d x = f.position_m[src].cast<double>(), normal = f.normal[src].cast<double>();
         const Eigen::Vector3d to_eye = (eye - x).normalized();
         // A lamp mirrored toward the camera (in units of the detection threshold). The lobe of
@@ -361,11 +444,22 @@ void LightStriper::renderViews(const Simulation& sim) {
     for (int r = 0; r + 1 < h; ++r) {
       const std::size_t i = column + r;
       if (!v.joined[i]) continue;
-      if (r > 0 && v.joined[i - 1]) {
+      if (r > 0 && v.joined[i - 1] && v.runs.back().last - v.runs.back().first < kRunSteps) {
         v.runs.back().last = r + 1;
       } else {
         v.runs.push_back({r, r + 1});
       }
+    }
+    for (std::size_t k = static_cast<std::size_t>(v.first_run.back()); k < v.runs.size(); ++k) {
+      Views::Run& run = v.runs[k];
+      const std::size_t first = column + run.first;
+      Eigen::Vector3f lo(v.local_x[first], v.local_y[first], v.local_z[first]), hi = lo;
+      for (std::size_t i = first + 1; i <= column + run.last; ++i) {
+        lo = {std::min(lo.x(), v.local_x[i]), std::min(lo.y(), v.local_y[i]), std::min(lo.z(), v.local_z[i])};
+        hi = {std::max(hi.x(), v.local_x[i]), std::max(hi.y(), v.local_y[i]), std::max(hi.z(), v.local_z[i])};
+      }
+      run.centre = 0.5 * (lo.cast<double>() + hi.cast<double>());
+      run.half = 0.5 * (hi.cast<double>() - lo.cast<double>());
     }
     v.first_run.push_back(static_cast<int>(v.runs.size()));
     // The first narrow highlight up the line (a wide glare is ambient light, 4.1).
@@ -403,15 +497,18 @@ vision::DisparityLine LightStriper::deflect(const Simulation& sim) {
   const Eigen::Vector3d eye = v.camera.pose.translation();
   const double min_view_cos = std::cos(def_.max_view_angle_rad);
   v.plane.resize(scene.instances.size());
+  v.sheet_bounds.clear();
   for (std::size_t k = 0; k < scene.instances.size(); ++k) {
     const Eigen::Isometry3d& pose = scene.instances[k].pose;
     v.plane[k] << (pose.linear().transpose() * sheet_normal).cast<float>(),
         static_cast<float>(sheet_normal.dot(pose.translation() - origin));
+    v.sheet_bounds.emplace_back(v.plane[k]);
   }
   const double texel = kShadowFovXRad / def_.shadow_map_width_px;
+  const render::Projector to_laser_view(v.laser_view), to_camera(v.camera);
   // Seen by the laser: tested as at the last render, where the depth map was made.
   const auto lit = [&](const Eigen::Vector3d& x, double cos_incidence) {
-    const std::optional<Eigen::Vector3d> p = v.laser_view.project(x);
+    const std::optional<Eigen::Vector3d> p = to_laser_view(x);
     if (!p) return false;
     const int u = static_cast<int>(std::floor(p->x())), w = static_cast<int>(std::floor(p->y()));
     if (u < 0 || w < 0 || u >= v.shadow.width_px || w >= v.shadow.height_px) return false;
@@ -437,6 +534,7 @@ vision::DisparityLine LightStriper::deflect(const Simulation& sim) {
       const int end = std::min(run.last, last);
       const auto o = static_cast<std::size_t>(v.object[column + static_cast<std::size_t>(run.first)]);
       const Eigen::Vector4f& plane = v.plane[o];
+      if (sheetClear(v.sheet_bounds[o], run.centre, run.half)) continue;
       for (int r = run.first; r <= end; ++r) {
         const std::size_t i = column + r;
         v.distance[static_cast<std::size_t>(r)] =
@@ -453,12 +551,16 @@ vision::DisparityLine LightStriper::deflect(const Simulation& sim) {
         const Eigen::Vector3d x = scene.instances[o].pose * local.cast<double>();
         const double forward = sheet_forward.dot(x - origin), lateral = sheet_side.dot(x - origin);
         if (forward <= 0 || std::abs(lateral) > fan * forward) continue;  // outside the sheet's fan
-        const std::size_t nearer = t < 0.5f ? i : j;
-        const Eigen::Vector3d normal = scene.instances[o].pose.linear() * v.local_normal[nearer].cast<double>();
+        const int nearer_row = t < 0.5f ? r : r + 1;
+        const std::size_t nearer = column + nearer_row, rendered = v.geometry.index(c, nearer_row);
+        const Eigen::Vector3f local_normal = v.to_local[o].linear() * v.geometry.normal[rendered];
+        const Eigen::Vector3d normal = scene.instances[o].pose.linear() * local_normal.cast<double>();
+        const auto reflectance = static_cast<float>(
+            v.diffuse[static_cast<std::size_t>(scene.instances[o].material)] * v.filter[nearer]);
         const Eigen::Vector3d to_laser = origin - x, to_eye = eye - x;
         const double r_laser = to_laser.norm(), r_camera = to_eye.norm();
         const double cos_incidence = std::abs(normal.dot(to_laser)) / r_laser, view_cos = normal.dot(to_eye) / r_camera;
-        if (view_cos < min_view_cos || v.reflectance[nearer] * view_cos / r_camera * cos_incidence / r_laser < v.threshold)
+        if (view_cos < min_view_cos || reflectance * view_cos / r_camera * cos_incidence / r_laser < v.threshold)
           continue;
         if (!lit(v.rendered_poses[o] * local.cast<double>(), std::max(cos_incidence, 1e-3))) continue;
         spot = {x, Eigen::Vector2d::Zero(), static_cast<std::int32_t>(o), false};
@@ -472,7 +574,7 @@ vision::DisparityLine LightStriper::deflect(const Simulation& sim) {
       spot = {scene.instances[static_cast<std::size_t>(v.object[i])].pose * local, Eigen::Vector2d::Zero(), v.object[i], true};
     }
     if (spot.object < 0) continue;
-    const std::optional<Eigen::Vector3d> p = v.camera.project(spot.at);
+    const std::optional<Eigen::Vector3d> p = to_camera(spot.at);
     if (p) spot.pixel = p->head<2>();
     else spot.object = -1;
   }
