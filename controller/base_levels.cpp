@@ -50,12 +50,12 @@ bool handOut(const InputPorts& in) {
 /// TWIST: "its applicability predicate waits until it is sure that it has seen an object on one
 /// side only" (delays of kTwistWait_ns), which "gives the BACK module time to stop the forward
 /// advance of the hand". BACK draws the hand back out of the IRs' range, so each IR is
-/// remembered for kTwistSeen_ns: waiting for an unbroken sighting, TWIST never turned after a
-/// BACK (5 of the 21 swivel trials at 1.5" turned, 20 with the memory). "We use the rising edge of the recognition predicate to
-/// set the module's mode memory monostable", whose time (kTwistMaxTurn_ns) bounds the turn. It
-/// drives the base "so that both sensors see the can" (satisfaction: both on): the left IR, which
-/// looks right, alone means the can is to the right, turn right; "if ... the can is lost (seen by
-/// neither sensor) the robot stops".
+/// remembered for kTwistSeen_ns: waiting for an unbroken sighting, TWIST seldom turned after a
+/// BACK (5 of the 21 swivel trials at 1.5" turned, 20 with the memory). "We use the rising edge
+/// of the recognition predicate to set the module's mode memory monostable", whose time
+/// (kTwistMaxTurn_ns) bounds the turn. It drives the base "so that both sensors see the can"
+/// (satisfaction: both on): the left IR, which looks right, alone means the can is to the
+/// right, turn right; "if ... the can is lost (seen by neither sensor) the robot stops".
 ModuleDef twist() {
   const auto leftOnly = [](const InputPorts& in) { return in.timer("left seen") && !in.timer("right seen"); };
   const auto rightOnly = [](const InputPorts& in) { return in.timer("right seen") && !in.timer("left seen"); };
