@@ -97,6 +97,15 @@ TEST(Regression, WallFollowingGoesRoundTheCourseFiveTimesInFiveWithoutATouch) {
   EXPECT_NE(md.out.find("m of each other (stated 0.300 m): within\n"), std::string::npos) << md.out;
 }
 
+// Report 3.7: Swivel, "a 90% overall success rate" in 40 trials, the can 0.5" and 1.5" off the
+// hand's line. The simulation is below it: 17 of 40 (0.5": 17 of 19; 1.5": none, the crossed
+// IRs' fields being inverted at the height the hand skims, 3.6's "control inversion"). Until that
+// is mended this holds the measured rate: it fails when 17/40 lies above a rerun's interval, as at
+// 10 of 40 or fewer, 1.7% odds by chance at a true 17/40.
+TEST(Regression, TheSwivelKeepsItsMeasuredRateBelowTheReports) {
+  expectScenarioMatchesReport("scenarios/experiments/swivel.yaml", 17.0 / 40, 40);
+}
+
 // Report 5.4, figure 5-16: through the 26" door on 4 of 5 runs, never grazing the frame (the
 // scenario fails a trial at its first touch). 20 trials rather than the report's 5: the rate
 // then fails this test only when the simulated robot is clearly worse, not on one unlucky seed.
