@@ -101,7 +101,7 @@
     <dynamics damping="0.002" friction="0"/>
   </joint>
   <link name="jaw_left">
-    <contact><lateral_friction value="1.2"/><spinning_friction value="0.002"/></contact>
+    <contact><lateral_friction value="1.2"/><spinning_friction value="0.002"/><friction_anchor/></contact>
     <inertial><origin xyz="0 0.006 -0.0381"/><mass value="0.1"/>
       <inertia ixx="4.9587e-05" iyy="6.92203e-05" izz="2.20333e-05" ixy="0" ixz="0" iyz="0"/></inertial>
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="meshes/jaw.obj"/></geometry></visual>
@@ -125,7 +125,7 @@
     <origin xyz="-0.019 0.006 -0.0762" rpy="0 1.57079633 0"/>
   </joint>
   <link name="jaw_right">
-    <contact><lateral_friction value="1.2"/><spinning_friction value="0.002"/></contact>
+    <contact><lateral_friction value="1.2"/><spinning_friction value="0.002"/><friction_anchor/></contact>
     <inertial><origin xyz="0 -0.006 -0.0381"/><mass value="0.1"/>
       <inertia ixx="4.9587e-05" iyy="6.92203e-05" izz="2.20333e-05" ixy="0" ixz="0" iyz="0"/></inertial>
     <visual><origin xyz="0 0 0" rpy="0 0 3.14159265"/><geometry><mesh filename="meshes/jaw.obj"/></geometry></visual>

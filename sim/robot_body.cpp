@@ -193,6 +193,7 @@ RobotBody::RobotBody(const RobotDescription& description, btMultiBodyDynamicsWor
     int group = kMaskRobot;
     int mask = kMaskRobot;
     double friction = 0.6, spinning = 0.0;
+    bool anchored = false;
     if (link < 2) {
       owned_->shapes.push_back(std::make_unique<btSphereShape>(0.01));
       compound->addChildShape(btTransform::getIdentity(), owned_->shapes.back().get());
@@ -202,6 +203,7 @@ RobotBody::RobotBody(const RobotDescription& description, btMultiBodyDynamicsWor
       const Group& g = *groups_[link - 2];
       friction = g.contact.lateral_friction;
       spinning = g.contact.spinning_friction;
+      anchored = g.contact.friction_anchor;
       for (const auto& [geometry, pose] : g.shapes) {
         std::unique_ptr<btCollisionShape> shape;
         if (geometry->type == urdf::Geometry::BOX) {
@@ -225,6 +227,7 @@ RobotBody::RobotBody(const RobotDescription& description, btMultiBodyDynamicsWor
     collider->setCollisionShape(compound.get());
     collider->setFriction(friction);
     collider->setSpinningFriction(spinning);
+    if (anchored) collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     collider->setUserIndex(-1);  // not a world material (see world_build.hpp)
     collider->setActivationState(DISABLE_DEACTIVATION);
     // A manifold solves its points within the lesser of its two objects' thresholds.

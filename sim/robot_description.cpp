@@ -183,6 +183,7 @@ class Checker {
         contact.lateral_friction = number(*f, "value", 0.0, ">= 0");
       if (const TiXmlElement* f = c->FirstChildElement("spinning_friction"))
         contact.spinning_friction = number(*f, "value", 0.0, ">= 0");
+      contact.friction_anchor = c->FirstChildElement("friction_anchor") != nullptr;
       out_.contacts[name] = contact;
     }
   }

@@ -27,9 +27,13 @@ struct LoopClosure {
 };
 
 /// Bullet's URDF contact extension: `<contact><lateral_friction value/>...</contact>` in a link.
+/// `<friction_anchor/>` makes the link's static friction positional: a contact point that has
+/// stayed within its friction cone is held where it first touched, so a gripped can does not
+/// creep while the solver's sweeps fall short of convergence.
 struct ContactDef {
   double lateral_friction = 0.6;
   double spinning_friction = 0.0;
+  bool friction_anchor = false;
 };
 
 struct RobotDescription {

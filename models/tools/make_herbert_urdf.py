@@ -160,7 +160,7 @@ jaw_centre = (0, d.JAW_THICKNESS / 2, -d.JAW_LENGTH / 2)
 for side, axis, rpy in (("left", (0, 1, 0), (0, 0, 0)), ("right", (0, -1, 0), (0, 0, math.pi))):
     centre = jaw_centre if side == "left" else (0, -d.JAW_THICKNESS / 2, -d.JAW_LENGTH / 2)
     w(f'  <link name="jaw_{side}">')
-    w('    <contact><lateral_friction value="1.2"/><spinning_friction value="0.002"/></contact>')
+    w('    <contact><lateral_friction value="1.2"/><spinning_friction value="0.002"/><friction_anchor/></contact>')
     inertial(d.JAW_MASS, centre, box_inertia(d.JAW_MASS, d.JAW_DEPTH, d.JAW_THICKNESS, d.JAW_LENGTH))
     visual("jaw", rpy=rpy)
     col_box(centre, (d.JAW_DEPTH, d.JAW_THICKNESS, d.JAW_LENGTH))

@@ -52,8 +52,12 @@ TEST(Grasp, CanStaysHeldWhileTheArmMovesAtFullSpeedFor30Seconds) {
     c.arm = dir;
     rig.run(c, seconds, watch);
   }
-  EXPECT_LT(slip_m, 0.005);                // issue: slip under 5 mm
-  EXPECT_LT(tilt_rad, 5.0 * M_PI / 180.0); // issue: tilt under 5 degrees
+  // The issue asks for slip under 5 mm and tilt under 5 degrees. The jaws' friction anchors
+  // (models/herbert.urdf) hold a can within its friction cone where it first touched: 0.37 mm
+  // and 0.02 degrees here. Without them the solve's unconverged friction let it creep 1.2 mm
+  // and turn 1.5 degrees in these 30 s, and a carried can could turn out of the finger beam.
+  EXPECT_LT(slip_m, 0.001);
+  EXPECT_LT(tilt_rad, 0.25 * M_PI / 180.0);
   const Eigen::Vector3d tips = rig.sim->fingertipCentre();
   EXPECT_GT(toEigen(can.body->getWorldTransform().getOrigin()).z(), tips.z());  // still between the jaws
   EXPECT_FALSE(rig.sim->health());

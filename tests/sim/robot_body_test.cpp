@@ -66,6 +66,22 @@ TEST(RobotBody, ContactPointsBeyondTheReachGetNoSolverRow) {
   EXPECT_GT(floor_points, 0);  // kept by Bullet (3 after 0.1 s here; 4 in the office), or the test could not tell
 }
 
+// `<friction_anchor/>` in a link's URDF contact reaches Bullet as CF_HAS_FRICTION_ANCHOR on that
+// link's collider, and on no other: the jaws have it, the rest of the arm and the base do not.
+TEST(RobotBody, OnlyTheJawsHoldTheirContactsByFrictionAnchors) {
+  test::Rig rig(test::emptyWorld());
+  const auto& body = rig.sim->body();
+  const int jaws[] = {body.jointLink("jaw_left"), body.jointLink("jaw_right")};
+  int anchored = 0;
+  for (int link = 0; link < body.multibody().getNumLinks(); ++link) {
+    const bool anchor = body.multibody().getLink(link).m_collider->getCollisionFlags() &
+                        btCollisionObject::CF_HAS_FRICTION_ANCHOR;
+    EXPECT_EQ(anchor, link == jaws[0] || link == jaws[1]) << link;
+    anchored += anchor;
+  }
+  EXPECT_EQ(anchored, 2);
+}
+
 TEST(RobotBody, StartsParkedWithClosedLoops) {
   test::Rig rig(test::emptyWorld());
   EXPECT_LT(rig.sim->body().maxLoopGap(), 1e-6);

@@ -49,6 +49,7 @@ TEST(RobotDescription, JawsOpenTo108mmAndAreThreeInchesLong) {
   const auto& box = static_cast<const urdf::Box&>(*model.getLink("jaw_left")->collision_array.front()->geometry);
   EXPECT_NEAR(box.dim.z, 3 * 0.0254, 1e-6);                  // 3.1: 3" fingers
   EXPECT_GT(herbertUrdf().contacts.at("jaw_left").lateral_friction, 1.0);  // rubber tubes
+  for (const char* link : {"jaw_left", "jaw_right"}) EXPECT_TRUE(herbertUrdf().contacts.at(link).friction_anchor) << link;
 }
 
 TEST(RobotDescription, DeclaresBothParallelogramClosuresAndVisualMeshes) {
