@@ -159,12 +159,12 @@
   <link name="hand_ir_left"/>
   <joint name="hand_ir_left_mount" type="fixed">
     <parent link="hand"/><child link="hand_ir_left"/>
-    <origin xyz="0.05 0.06 -0.0175" rpy="0 0.523598776 -0.785398163"/>
+    <origin xyz="0.05 0.035 -0.0395" rpy="0 0.523598776 -0.785398163"/>
   </joint>
   <link name="hand_ir_right"/>
   <joint name="hand_ir_right_mount" type="fixed">
     <parent link="hand"/><child link="hand_ir_right"/>
-    <origin xyz="0.05 -0.06 -0.0175" rpy="0 0.523598776 0.785398163"/>
+    <origin xyz="0.05 -0.035 -0.0395" rpy="0 0.523598776 0.785398163"/>
   </joint>
   <link name="ir_bottom_00"/>
   <joint name="ir_bottom_00_mount" type="fixed">

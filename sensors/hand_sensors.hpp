@@ -57,9 +57,9 @@ struct HandSensorsDef {
 
 /// Fingertip heights above the table of figure 3-5's three panels (chosen: the report gives
 /// none, only that the side fields "cross over the centerline when the hand is about 1 inch
-/// off the surface of the table", 3.6): 1/4" and 3/4", where they overlap on the centreline,
-/// and 1.5", this hand's crossover (models/tools/herbert_dims.py says why it is not 1").
-inline constexpr std::array<double, 3> kFigure3_5Heights_m{0.25 * 0.0254, 0.75 * 0.0254, 1.5 * 0.0254};
+/// off the surface of the table", 3.6): 1/4" and 1", where they overlap on the centreline,
+/// and 2", this hand's crossover (models/tools/herbert_dims.py says why it is not 1").
+inline constexpr std::array<double, 3> kFigure3_5Heights_m{0.25 * 0.0254, 1.0 * 0.0254, 2.0 * 0.0254};
 
 /// The crossed IRs alone, for placing a hand anywhere (tests, figure 3-5's picture).
 class CrossedIr {

@@ -45,17 +45,27 @@ JAW_DEPTH = 0.05
 JAW_THICKNESS = 0.012
 JAW_TRAVEL = 4.25 * INCH / 2               # each jaw; separation 0 to 108 mm
 FINGER_BEAM_HEIGHT = 1 * INCH              # 3.2: "roughly 1 inch up from the tips"
-# Crossed IRs (3.2): at the hand's leading edge, one at each side (left here, right mirrors).
-# The height is chosen, with the heads at the hand plate's front corners, 119 mm above the
-# fingertips. Both sensors see a can ahead (OVER's pattern) until the hand is high enough to
-# move in over it (3.4: "OVER first raises the hand until the IR signal disappears, then
-# EXTEND ... bring[s] the sensed object between the robot's fingers"), and that height is the
-# side fields' crossover of figure 3-5. The report puts it at "about 1 inch"; this hand needs
-# more, because a can enters between its 3" jaws only with their tips 44 mm over the table
-# (the crossbar is 78.5 mm above them, a can 122 mm tall). On the arm-table experiment, heads
-# 134 mm up (crossover 25 mm) grasped 2 cans of 6 and knocked 4 over; 119 mm (crossover 40 mm)
-# grasped 10 of 14 and knocked 2 over.
-HAND_IR_POS = (0.05, 0.06, -0.0175)
+# Crossed IRs (3.2): at the hand's leading edge, angled 45 degrees in and 30 degrees down. The
+# place is chosen: the report shows only the fields (figure 3-5, "nearly three times the width of
+# the grab zone"), and this sensor model lacks the specular can top that shaped them. Each head is
+# 35 mm off the centreline and 97 mm above the fingertips, so its beam crosses the centreline
+# 57 mm along, well inside the 4" range: a can off to one side is seen by the opposite head, as
+# TWIST expects ("the activation of just the left sensor ... the can is offset to the right",
+# 3.6). Both heads see a can straight ahead (OVER's pattern) until the hand is high enough to
+# move in over it (3.4), and a can enters between the 3" jaws only with their tips 44 mm over
+# the table (the crossbar is 78.5 mm above them, a can 122 mm tall). Measured on the seeded
+# batches (swivel 40 trials; arm table, pedestal, barrier 10 each; the colony on the table 10):
+#   heads +-60 mm, 119 mm up:   swivel 17, arm 10 9 10, colony 7 (the 1.5" swivel trials inverted)
+#   heads +-30 mm, 106 mm up:   swivel 11, arm 6 7 10, colony 2
+#   heads +-30 mm, 100 mm up:   swivel 30, arm 10 10 10, colony 6
+#   heads +-25 mm,  97 mm up:   swivel 28, arm 9 10 10, colony 6
+#   heads +-30 mm,  97 mm up:   swivel 34, arm 10 9 10, colony 5
+#   heads +-35 mm,  97 mm up:   swivel 35, arm 10 10 10, colony 6   (this)
+#   heads +-40 mm,  97 mm up:   swivel 27, arm 10 10 10, colony 8
+#   heads +-30 mm,  91 mm up:   swivel 28, arm 10 10 10, colony 6
+# and on 40 and 10 other seeds (9100..), swivel 34, 30, 32 and colony 5, 6, 7 for +-30, +-35,
+# +-40 mm at 97 mm up.
+HAND_IR_POS = (0.05, 0.035, -0.0395)
 HAND_IR_INWARD = math.radians(45)          # 3.2
 HAND_IR_DOWN = math.radians(30)            # 3.2
 

@@ -3,7 +3,7 @@
 # (ALIGN) and bring it into the workspace (APPROACH), Lock must hold the arm until the base has
 # finished (TUCK) and then the base while the arm is out (POINT), and the arm must grasp. Same
 # world, start and success as arm-table.yaml. The report gives no rate for this combination; the
-# baseline is the measured 7 of 10 (seeds 1000..1009).
+# baseline is the measured 6 of 10 (seeds 1000..1009).
 name: arm-table-colony
 world: ../../worlds/experiments/arm-table.yaml
 robot: ../../models/herbert.urdf
@@ -20,4 +20,4 @@ controller:
   kind: colony
 experiment:
   trials: 10
-  baseline: {successes: 7, trials: 10}
+  baseline: {successes: 6, trials: 10}

@@ -133,58 +133,73 @@ TEST(WristSwitch, StaysOpenAtRestAndWithTheArmMovingFreely) {
 }
 
 // Figure 3-5 and 3.6: "the response regions for the two sensors cross over the centerline when
-// the hand is about 1" off the surface of the table": below some height both sensors see a can
-// on the centreline. In models/herbert.urdf the IR heads sit 119 mm above the fingertips and
-// 60 mm to each side, looking 30 degrees down and 45 in: they would meet the centreline 98 mm
-// out, at the end of their 4" range. A centred can is seen by both only while its 122 mm rim is
-// above the beam where the beam meets its near side, 60 mm out and 30 mm lower:
-// h < 0.122 - 0.119 + 0.030 = 0.033 m for a can square in the beam, a few mm more for one met
-// off its axis. Expected 0.0381 m (1.5"), within 0.008 (the scan steps 2.5 mm). Not the
-// report's 1": this hand needs its tips 44 mm over the table to take a can between its jaws,
-// and the crossover is where OVER lets EXTEND move in (models/tools/herbert_dims.py).
-TEST(CrossedIr, SideFieldsCrossOverAboutAnInchAboveTheTable) {
+// the hand is about 1" off the surface of the table": below that height both sensors see a can
+// on the centreline (OVER's pattern), above it neither does. OVER lifts the hand until the
+// pattern clears and EXTEND then moves in (3.4), so on this hand the crossover must lie between
+// two heights of its fingertips: above 43.5 mm, where a 122 mm can first fits under the
+// crossbar 78.5 mm over the tips (below it the hand pushes the can), and below 96.6 mm, where
+// the finger beam 1" over the tips would pass over the can's top. Measured: 50 mm (the scan
+// steps 2.5 mm); with the heads at the plate's corners, 119 mm up, it was 38 mm and the hand
+// pushed cans. Not the report's 1": these 3" jaws need their tips 44 mm up to take a can
+// (models/tools/herbert_dims.py).
+TEST(CrossedIr, SideFieldsCrossOverWhereTheHandCanTakeTheCan) {
   const SensorGeometry g = sensorGeometry(test::herbertUrdf());
   const double h = crossoverHeight({}, g);
   RecordProperty("crossover_height_m", std::to_string(h));
-  EXPECT_NEAR(h, 0.0381, 0.008);
+  EXPECT_GT(h, 0.122 - 0.0785);
+  EXPECT_LT(h, 0.122 - 0.0254);
 }
 
-// Figure 3-5's panels: at each of its three hand heights both sensors see a can somewhere
-// ahead of the hand; in the top one (1.5", at the crossover) each sees it only about or beyond
-// the centreline from itself (the beams are crossed: within 10 mm, a can's third of a radius);
-// in the bottom one the fields together are wider than twice the 1.5" grab zone (3.6: "nearly
-// three times the width").
-TEST(CrossedIr, EachPanelOfFigure3_5SeesACan) {
+/// Where each sensor of a figure 3-5 map sees a can: the left's farthest-left cell, the right's
+/// farthest-right, and the span of both fields across the hand (m, +y is left).
+struct FieldExtent {
+  int left = 0, right = 0;
+  double left_max_y = -1, right_min_y = 1, min_y = 1, max_y = -1;
+};
+
+FieldExtent extentOf(const CrossedIrMap& map) {
+  FieldExtent e;
+  for (int iy = 0; iy < map.ny; ++iy)
+    for (int ix = 0; ix < map.nx; ++ix) {
+      const bool l = map.leftAt(ix, iy), r = map.rightAt(ix, iy);
+      e.left += l;
+      e.right += r;
+      if (l) e.left_max_y = std::max(e.left_max_y, map.y(iy));
+      if (r) e.right_min_y = std::min(e.right_min_y, map.y(iy));
+      if (l || r) {
+        e.min_y = std::min(e.min_y, map.y(iy));
+        e.max_y = std::max(e.max_y, map.y(iy));
+      }
+    }
+  return e;
+}
+
+// Figure 3-5's panels: at each of its three hand heights both sensors see a can somewhere ahead
+// of the hand, and the fields together are wider than twice the 1.5" grab zone (3.6: "nearly
+// three times the width"; measured 80 to 130 mm).
+TEST(CrossedIr, EachPanelOfFigure3_5SeesACanOverAWideField) {
   const SensorGeometry g = sensorGeometry(test::herbertUrdf());
   for (double height : kFigure3_5Heights_m) {
     SCOPED_TRACE(std::to_string(height) + " m");
-    const CrossedIrMap map = crossedIrMap({}, g, height);
-    int left = 0, right = 0;
-    double left_max_y = -1, right_min_y = 1, min_y = 1, max_y = -1;
-    for (int iy = 0; iy < map.ny; ++iy)
-      for (int ix = 0; ix < map.nx; ++ix) {
-        const bool l = map.leftAt(ix, iy), r = map.rightAt(ix, iy);
-        left += l;
-        right += r;
-        if (l) left_max_y = std::max(left_max_y, map.y(iy));
-        if (r) right_min_y = std::min(right_min_y, map.y(iy));
-        if (l || r) {
-          min_y = std::min(min_y, map.y(iy));
-          max_y = std::max(max_y, map.y(iy));
-        }
-      }
+    const FieldExtent e = extentOf(crossedIrMap({}, g, height));
     RecordProperty("cells_at_" + std::to_string(std::lround(height * 1000)) + "mm",
-                   std::to_string(left) + " left, " + std::to_string(right) + " right");
-    EXPECT_GT(left, 0);
-    EXPECT_GT(right, 0);
-    if (height == kFigure3_5Heights_m.back()) {
-      EXPECT_LE(left_max_y, 0.01 + 1e-9);  // the left sensor looks right
-      EXPECT_GE(right_min_y, -0.01 - 1e-9);
-    }
-    if (height == kFigure3_5Heights_m.front()) {
-      EXPECT_GT(max_y - min_y, 2 * 0.038);
-    }
+                   std::to_string(e.left) + " left, " + std::to_string(e.right) + " right");
+    EXPECT_GT(e.left, 0);
+    EXPECT_GT(e.right, 0);
+    EXPECT_GT(e.max_y - e.min_y, 2 * 0.038);
   }
+}
+
+// Above the crossover the beams are crossed, as TWIST reads them ("the activation of just the
+// left sensor ... the can is offset to the right", 3.6): 5 mm over it each sensor sees a can only
+// about or beyond the centreline from itself (within 10 mm, a can's third of a radius).
+TEST(CrossedIr, AboveTheCrossoverEachSensorSeesTheFarSide) {
+  const SensorGeometry g = sensorGeometry(test::herbertUrdf());
+  const FieldExtent e = extentOf(crossedIrMap({}, g, crossoverHeight({}, g) + 0.005));
+  ASSERT_GT(e.left, 0);
+  ASSERT_GT(e.right, 0);
+  EXPECT_LE(e.left_max_y, 0.01 + 1e-9);
+  EXPECT_GE(e.right_min_y, -0.01 - 1e-9);
 }
 
 }  // namespace
