@@ -134,7 +134,7 @@ TEST(WristSwitch, StaysOpenAtRestAndWithTheArmMovingFreely) {
 
 // Figure 3-5 and 3.6: "the response regions for the two sensors cross over the centerline when
 // the hand is about 1" off the surface of the table": below that height both sensors see a can
-// on the centreline (OVER's pattern), above it neither does. OVER lifts the hand until the
+// on the centreline (OVER's pattern), above it never both at once. OVER lifts the hand until the
 // pattern clears and EXTEND then moves in (3.4), so on this hand the crossover must lie between
 // two heights of its fingertips: above 43.5 mm, where a 122 mm can first fits under the
 // crossbar 78.5 mm over the tips (below it the hand pushes the can), and below 96.6 mm, where
