@@ -74,6 +74,7 @@ std::pair<std::optional<Eigen::Vector2d>, std::optional<Eigen::Vector2d>> readAr
 StartPose readStart(const yaml::Value& value) {
   yaml::Map map(value);
   StartPose start;
+  start.line = value.line();
   const auto at = map.optional("at_m");
   const auto region = map.optional("region");
   if (at && region) region->fail("expected either at_m or region, not both");

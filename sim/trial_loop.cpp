@@ -10,6 +10,7 @@
 #include "sensors/workspace_calibration.hpp"
 #include "sim/can_knock.hpp"
 #include "sim/scenario_faults.hpp"
+#include "sim/start_clearance.hpp"
 #include "sim/trial.hpp"
 
 namespace herbert {
@@ -29,7 +30,7 @@ TrialLoop::TrialLoop(const scenario::ScenarioDef& scenario, std::uint64_t seed, 
       world_(world::loadWorld(scenario.world_file)),
       robot_(robot::loadRobot(scenario.robot_file)),
       placements_(stream(seed, "placements")),
-      sim_(world_, robot_, drawStart(scenario.start, placements_), scenario.physics_rate_hz, placements_),
+      sim_(world_, robot_, drawClearStart(scenario, world_, robot_, placements_), scenario.physics_rate_hz, placements_),
       clock_(sim_.step_s()),
       sensors_(sensors::sensorSetFor(scenario), sim_, scenario.unit_seed, stream(seed, "sensor_noise"),
                stream(seed, "fault_sensors")),

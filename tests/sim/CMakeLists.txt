@@ -8,6 +8,7 @@ herbert_test(sim_tests sim
   scheduler_test.cpp
   physics_health_test.cpp
   trial_test.cpp
+  start_clearance_test.cpp
   sim_fixtures.cpp)
 target_link_libraries(sim_tests PRIVATE herbert::sim)
 
