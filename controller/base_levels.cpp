@@ -251,9 +251,13 @@ ModuleDef tail() {
 
 /// TUCK "freezes the arm if the base has advanced or retreated recently" (kTuckRecent_ns after
 /// the base_motion wire last said so), because "we do not want the arm to be deployed until the
-/// robot has finished aligning itself with the can": ALIGN's turns count too (base_turn, chosen).
-/// Otherwise the arm deploys while ALIGN is still turning toward a can APPROACH ignores for
-/// being off the workspace's line, POINT locks the base, and the can is left out of reach.
+/// robot has finished aligning itself with the can": while the hand is empty, the base's turns
+/// (ALIGN's pulses) count too (base_turn, chosen). Otherwise the arm deploys while ALIGN is still
+/// turning toward a can APPROACH ignores for being off the workspace's line, POINT locks the
+/// base, and the can is left out of reach. Holding a can (the finger beam broken) there is none
+/// to align with, and only advancing or retreating counts, as in the report: at home, where
+/// ORIENT and HUG keep turning a base LIMBO holds, "this conflict condition persists
+/// indefinitely and eventually releases ... TUCK", and the can is put down (5.3).
 ModuleDef tuck() {
   const auto moving = [](const InputPorts& in, std::string_view wire) {
     const std::optional<BaseDrive> motion = in.get<BaseDrive>(wire);
@@ -261,11 +265,12 @@ ModuleDef tuck() {
   };
   return {.name = "TUCK",
           .board = "lock",
-          .inputs = {std::string(s::kBaseMotion), std::string(s::kBaseTurn)},
+          .inputs = {std::string(s::kBaseMotion), std::string(s::kBaseTurn), std::string(s::kFingerBeam)},
           .outputs = {{.name = "arm", .type = ValueType::ArmDirection}},
           .mode = ModeMemoryDef{.initiation =
                                     [moving](const InputPorts& in) {
-                                      return moving(in, s::kBaseMotion) || moving(in, s::kBaseTurn);
+                                      return moving(in, s::kBaseMotion) ||
+                                             (moving(in, s::kBaseTurn) && !in.on(s::kFingerBeam));
                                     },
                                 .monostable_ns = kTuckRecent_ns},
           .transfer = [](const InputPorts&, OutputPorts& out) { out.send("arm", body::ArmDirection::Stop); }};

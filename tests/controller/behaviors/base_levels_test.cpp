@@ -232,7 +232,8 @@ TEST_F(Behaviors, TuckFreezesTheArmWhileTheBaseMovesAndForAWhileAfter) {
 }
 
 // 4.3: "we do not want the arm to be deployed until the robot has finished aligning itself with
-// the can": a turn (ALIGN's pulses) holds the arm as an advance does, for kTuckRecent_ns after.
+// the can": with the hand empty, a turn (ALIGN's pulses) holds the arm as an advance does, for
+// kTuckRecent_ns after.
 TEST_F(Behaviors, TuckAlsoWaitsForTheBaseToStopTurning) {
   Senses stopped{.hand = kInSpaceLow};
   hold(stopped, 1 * s);
@@ -243,6 +244,18 @@ TEST_F(Behaviors, TuckAlsoWaitsForTheBaseToStopTurning) {
   const Window after = hold(stopped, 5 * s);
   EXPECT_NEAR(static_cast<double>(*last("TUCK.arm", after) - after.from), static_cast<double>(kTuckRecent_ns),
               static_cast<double>(2 * kAnswer_ns));
+}
+
+// 5.3: at home, LIMBO holds the base while ORIENT and HUG turn it to and fro, and "this
+// conflict condition persists indefinitely and eventually releases ... TUCK": holding a can
+// (the finger beam broken), turning in place does not hold the arm, and once STOP's freeze on
+// the beam's edge (kStopFreeze_ns) is over, DIAGONAL takes the can down.
+TEST_F(Behaviors, TuckLetsTheArmGoWhileTheBaseOnlyTurnsHoldingACan) {
+  Senses turning{.finger_beam = true, .hand = kInSpaceLow};
+  turning.base_turn = body::BaseDrive::Increase;
+  const Window w = hold(turning, kStopFreeze_ns + 2 * s);
+  EXPECT_EQ(said("TUCK.arm", w), "");
+  EXPECT_EQ(winner(Resource::Arm), "DIAGONAL");
 }
 
 TEST_F(Behaviors, PointForbidsBaseMotionUnlessTheHandIsHome) {
