@@ -176,17 +176,20 @@ ModuleDef balk() {
 /// "If the robot has approached a door from the wrong direction, the LOST module forces the hand
 /// to close for a length of time" (kLostHold_ns), which "prompts TAIL to turn the robot around,
 /// and enables ORIENT and BALK"; "at each door on the way home, the monostable inside LOST is
-/// reset [retriggered] and the hand remains closed".
+/// reset [retriggered] and the hand remains closed". A robot "approaches" a door while it
+/// advances (base_motion): halted by LIMBO at home, within sight of the home door's jambs, it
+/// approaches none, so once the hold has run out DEPOSIT can open the hand (5.3).
 ModuleDef lost() {
   return {.name = "LOST",
           .board = "strategic",
-          .inputs = {std::string(s::kIrRings), std::string(s::kCompass)},
+          .inputs = {std::string(s::kIrRings), std::string(s::kCompass), std::string(s::kBaseMotion)},
           .outputs = {{.name = "fingers", .type = ValueType::Fingers}},
           .mode = ModeMemoryDef{.initiation =
                                     [](const InputPorts& in) {
                                       const std::optional<int> off =
                                           offBy(in, kHomeHeading + kCompassCounts / 2);
-                                      return atDoor(in) && off && *off > kLostTolerance;
+                                      return atDoor(in) && in.get<BaseDrive>(s::kBaseMotion) == BaseDrive::Increase &&
+                                             off && *off > kLostTolerance;
                                     },
                                 .monostable_ns = kLostHold_ns},
           .transfer = [](const InputPorts&, OutputPorts& out) { out.send("fingers", kFingersClose); }};

@@ -17,9 +17,11 @@ Senses ring(IrRings rings) { return {.rings = rings}; }
 IrRings doorway() { return bottom({3, 4, 8, 9}); }
 
 /// At the door with the fingers closed on a can, heading `compass` counts.
-Senses atDoor(int compass, bool closed = true) {
+/// At a doorway, advancing (approaching it) unless `advancing` is false.
+Senses atDoor(int compass, bool closed = true, bool advancing = true) {
   return {.finger_separation_m = closed ? 0.06 : 0.108,
           .rings = doorway(),
+          .base_motion = advancing ? body::BaseDrive::Increase : body::BaseDrive::Hold,
           .compass = static_cast<std::uint8_t>(compass)};
 }
 
@@ -153,7 +155,7 @@ TEST_F(Behaviors, LostFindsADoorWhoseJambsAreEachSeenByOneSensor) {
   // Following a wall past a doorway on its left: the near jamb at position 0 and the far one at
   // 4, each seen by one sensor, a gap of 3 (1..3) between and 11 open on the right. Pruning lone
   // readings (5.2, for the avoidance behaviors) would leave an empty map and no door.
-  const Senses passing{.rings = bottom({0, 4}), .compass = kWest};
+  const Senses passing{.rings = bottom({0, 4}), .base_motion = body::BaseDrive::Increase, .compass = kWest};
   EXPECT_EQ(said("LOST.fingers", hold(passing, 1 * s)), "close");
 }
 
@@ -178,6 +180,14 @@ TEST_F(Behaviors, LostClosesTheHandAtADoorNotApproachedFromHome) {
   const Window after = hold({}, kLostHold_ns + 2 * s);
   EXPECT_NEAR(static_cast<double>(*last("LOST.fingers", after) - after.from),
               static_cast<double>(kLostHold_ns), static_cast<double>(2 * kAnswer_ns));
+}
+
+// 5.3: LOST checks "every time the robot approaches a door". Halted at home by LIMBO, facing
+// south with the home door's jambs behind, the robot approaches none: the hand stays free for
+// DEPOSIT. Advancing past the same door, it is checked again.
+TEST_F(Behaviors, LostChecksOnlyARobotApproachingTheDoor) {
+  EXPECT_EQ(said("LOST.fingers", hold(atDoor(kSouth, false, false), 5 * s)), "");
+  EXPECT_EQ(said("LOST.fingers", hold(atDoor(kSouth, false, true), 1 * s)), "close");
 }
 
 TEST_F(Behaviors, LostMakesTailTurnTheRobotRoundAndDepositStillOpensTheHand) {
