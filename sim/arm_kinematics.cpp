@@ -4,14 +4,21 @@
 
 #include <cmath>
 
+#include "controller/arm_space.hpp"
 #include "sim/input_error.hpp"
 
 namespace herbert::arm {
 
 namespace {
 
-/// DIAGONAL's slant (3.4): from the workspace's inner top corner to its outer bottom corner.
-const double kDiagonalFromVertical_rad = std::atan(kWorkspaceWidth_m / kWorkspaceHeight_m);
+/// DIAGONAL's slant (3.4): "the hand starts in the inner, top corner and ends at the outer, bottom
+/// corner" of the workspace the hand descends in: ENGARDE leaves it at the farther inner boundary
+/// (IN-SPACE), near the top (ABOVE-SPACE), 2" inside the logical workspace's corner each way. The
+/// whole workspace's diagonal ran into the far edge with a carried can's bottom 6 cm above the
+/// floor (it hangs 8 cm below the tips), so the can was never put down.
+const double kDiagonalFromVertical_rad =
+    std::atan((controller::arm_space::kSpaceFar_m - controller::arm_space::kInSpace_m) /
+              controller::arm_space::kAboveSpace_m);
 /// SURFACE's "forward and slightly down" (3.4): the report gives no angle; chosen.
 constexpr double kSurfaceBelowHorizontal_rad = 15.0 * M_PI / 180.0;
 

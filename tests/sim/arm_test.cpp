@@ -81,10 +81,11 @@ INSTANTIATE_TEST_SUITE_P(AllTen, MutantDirection,
                                            ArmDirection::InDown, ArmDirection::OutSlightlyDown,
                                            ArmDirection::DownSlightlyOut));
 
-TEST(Mutant, DiagonalRunsCornerToCornerOfTheWorkspace) {
-  // 3.4: DIAGONAL's slant takes the hand from the inner top corner to the outer bottom corner.
+TEST(Mutant, DiagonalRunsCornerToCornerOfTheWorkspaceItDescendsIn) {
+  // 3.4: DIAGONAL's slant takes the hand from the inner top corner to the outer bottom corner,
+  // from where ENGARDE leaves it (IN-SPACE, ABOVE-SPACE): 10.5" out over 37" down.
   const Eigen::Vector2d d = arm::directionVector(ArmDirection::DownSlightlyOut);
-  EXPECT_NEAR(d.x() / -d.y(), arm::kWorkspaceWidth_m / arm::kWorkspaceHeight_m, 1e-12);
+  EXPECT_NEAR(d.x() / -d.y(), 10.5 / 37.0, 1e-12);
 }
 
 TEST(Mutant, StopSendsZeroBytes) {
