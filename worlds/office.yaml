@@ -6,10 +6,10 @@
 #        | bench, shelf, | desk + book,  | table, boxes, |
 #        | filing cab.   | radiator, bin | pedestal      |
 #    5.9 +------=--------+------=--------+------=--------+
-#        | corridor (1.8 m clear)                        |
-#    4.0 +-------------+-------=-------+-----------------+
-#                      | mail_room     |
+#        |   [sideboard]   corridor (1.8 m)  [sideboard] |     [ ] a can on it
+#    4.0 +-------------+-----=---------+-----------------+
 #                      |   [home]      |
+#                      | mail_room     |
 #    0.0               +---------------+
 #        0             4      7.5      10              15  x (m)
 #
@@ -159,15 +159,16 @@ doorways:
   - name: east_door
     at_m: [12.5, 5.9]
     width_m: 0.66
-    leaf: {hinge: -x, opens_to: -y, open_deg: 60, material: light_wood}
+    leaf: {hinge: -x, opens_to: +y, open_deg: 60, material: light_wood}
   - name: west_mid_door
     at_m: [5, 9.8]
     width_m: 0.66
     leaf: {hinge: +y, opens_to: +x, open_deg: 80, material: light_wood}
+  # The home door: an open doorway, no leaf (a leaf swung into the mail room stood in the way of
+  # the LIMBO halt that makes home, and one swung into the corridor in the way of its walls).
   - name: mail_door
     at_m: [7, 4.0]
     width_m: 0.66
-    leaf: {hinge: -x, opens_to: -y, open_deg: 70, material: light_wood}
 
 furniture:
   # room_west: a lab bench along the north wall, a bookcase on the west wall, a filing cabinet.
@@ -188,7 +189,13 @@ furniture:
   - {name: box_2, kind: box, at_m: [11.35, 7.0], size_m: [0.5, 0.4, 0.45], material: cardboard}
   - {name: box_3, kind: box, at_m: [11.9, 7.0], size_m: [0.5, 0.4, 0.45], material: cardboard}
   - {name: plinth, kind: pedestal, at_m: [14.4, 10.3], diameter_m: 0.4, height_m: 0.7, material: black_plastic}
-  # mail_room: a bench on the east wall and a crate; home is by the south wall.
+  # corridor: two dark sideboards against its north wall, a can on each, on the way along it.
+  # Solid to the floor (no legs for the striper to take for cans, 4.4) and at a table's height,
+  # since the striper finds cans at table height: its camera's lowest line of sight meets the
+  # floor 1.0 m out, beyond the arm's grab zone, so it never centres a can on the floor.
+  - {name: sideboard_east, kind: box, at_m: [10.5, 5.6], size_m: [1.5, 0.5, 0.75], material: dark_wood}
+  - {name: sideboard_west, kind: box, at_m: [4.5, 5.6], size_m: [1.5, 0.5, 0.75], material: dark_wood}
+  # mail_room: a bench on the east wall and a crate; home is south of its door.
   - {name: bench_mail, kind: bench, at_m: [9.55, 2.0], yaw_deg: 90, size_m: [1.5, 0.7, 0.75], material: dark_wood}
   - {name: crate, kind: box, at_m: [4.5, 3.4], size_m: [0.6, 0.4, 0.3], material: cardboard}
 
@@ -203,7 +210,8 @@ cans:
   - {name: table_drawn, on: table_east, count: 3}
   - {name: plinth_can, at_m: [14.4, 10.3], on: plinth}
   - {name: floor_west, on: floor, count: 2, region: {min_m: [1.0, 7.0], max_m: [3.5, 8.5]}}
-  - {name: corridor_can, on: floor, region: {min_m: [9.0, 4.4], max_m: [14.0, 5.5]}}
+  - {name: sideboard_east_can, on: sideboard_east, region: {min_m: [9.9, 5.4], max_m: [11.1, 5.45]}}
+  - {name: sideboard_west_can, on: sideboard_west, region: {min_m: [3.9, 5.4], max_m: [5.1, 5.45]}}
 
 # Iron-rich objects shift the compass (5.1, figure 5-4). Moments are not given; these are tuned
 # with the compass (sensors/compass.hpp, tests/sensors/compass_test.cpp): perceived north up to
@@ -230,7 +238,11 @@ lights:
   - {name: lamp_mail, at_m: [7.0, 2.0, 2.35], intensity: 1.0, ir_fraction: 0.1}
   - {name: desk_lamp, at_m: [7.1, 10.7, 1.15], intensity: 0.5, ir_fraction: 0.9}
 
-# Home: "always travel south" (5.3); the robot is home where it can go no further south.
+# Home (5.3, figure 5-12 middle): homeward, Herbert passes a door in an east-west wall and turns
+# south, "out into the middle of some large open region"; LIMBO halts him there and the can is
+# put down. So home is the mail room's open floor south of its door: up to 3.45 m south of the
+# wall and 1.5 m either side of the door, as in worlds/experiments/strategic.yaml. (A strip
+# along the south wall, where this was before, is a wall he follows, never a place he stops.)
 home:
-  min_m: [6.2, 0.05]
-  max_m: [7.8, 0.65]
+  min_m: [5.5, 0.5]
+  max_m: [8.5, 3.95]

@@ -73,10 +73,13 @@ TEST(WorldFiles, OfficeHoldsWhatItsFileSays) {
   EXPECT_EQ(w.rooms.size(), 5u);      // corridor, room_west, room_mid, room_east, mail_room
   EXPECT_EQ(w.doorways.size(), 5u);   // three rooms to the corridor, west to mid, mail room to the corridor
   // 17 wall pieces (y=0: 1, y=4: 2, y=5.9: 4, y=10.9: 1, x=0: 2, x=4: 1, x=5: 2, x=10: 2, x=15: 2),
-  // 5 lintels + 5 leaves, 38 furniture parts (3 legged x 5, shelf 9, 7 boxes, pedestal, mesh).
-  EXPECT_EQ(w.parts.size(), 65u);
-  EXPECT_EQ(w.surfaces.size(), 13u);  // every furniture item but the waste bin
-  EXPECT_EQ(w.cans.size(), 12u);      // 3 fixed; 9 drawn: 2 on bench_west, 1 on desk_mid, 3 on table_east, 3 on the floor
+  // 5 lintels + 4 leaves (the mail room's doorway has none), 40 furniture parts (3 legged x 5,
+  // shelf 9, 9 boxes, pedestal, mesh).
+  EXPECT_EQ(w.parts.size(), 66u);
+  EXPECT_EQ(w.surfaces.size(), 15u);  // every furniture item but the waste bin
+  // 3 fixed; 10 drawn: 2 on bench_west, 1 on desk_mid, 3 on table_east, 1 on each sideboard,
+  // 2 on the floor.
+  EXPECT_EQ(w.cans.size(), 13u);
   EXPECT_EQ(std::count_if(w.cans.begin(), w.cans.end(), [](const CanDef& c) { return c.at_m.has_value(); }), 3);
   EXPECT_EQ(w.iron.size(), 3u);
   ASSERT_TRUE(w.rebar.has_value());
@@ -125,14 +128,29 @@ TEST(WorldFiles, OfficeCanTopsAreWithinTheArmsReach) {
   }
 }
 
-TEST(WorldFiles, HomeIsTheSouthernmostArea) {
-  for (const char* file : {"office.yaml", "lab.yaml"}) {
-    const WorldDef w = loadWorld(worldFile(file));
-    // "Always travel south" (5.3): home is where the robot can go no further south, so its
-    // southern edge is the southernmost clear floor of the building.
-    EXPECT_NEAR(w.home_min_m.y(), southernmostFloor_m(w), 1e-9) << file;
-    EXPECT_LT(w.home_min_m.x(), w.home_max_m.x()) << file;
-  }
+TEST(WorldFiles, LabHomeIsTheSouthernmostArea) {
+  const WorldDef w = loadWorld(worldFile("lab.yaml"));
+  // One room and no doors: home is where the robot can go no further south (5.3), the clear
+  // floor along the south wall.
+  EXPECT_NEAR(w.home_min_m.y(), southernmostFloor_m(w), 1e-9);
+  EXPECT_LT(w.home_min_m.x(), w.home_max_m.x());
+}
+
+TEST(WorldFiles, OfficeHomeIsTheOpenFloorSouthOfItsDoor) {
+  const WorldDef w = loadWorld(worldFile("office.yaml"));
+  // 5.3, figure 5-12 middle: homeward, the robot passes a door in an east-west wall, turns south
+  // "out into the middle of some large open region" and LIMBO halts it: home begins at that
+  // wall's clear face, spans the door, and runs far enough south to hold a halted robot with
+  // its can (Herbert 0.457 m across, the arm 0.9 m out: at least 1.5 m).
+  const auto door = std::find_if(w.doorways.begin(), w.doorways.end(), [&](const Doorway& d) {
+    return std::abs(std::sin(d.wall_direction_rad)) < 1e-9 &&
+           std::abs(d.centre_m.y() - w.wall_thickness_m / 2 - w.home_max_m.y()) < 1e-9;
+  });
+  ASSERT_NE(door, w.doorways.end()) << "no east-west doorway on home's north edge";
+  EXPECT_LE(w.home_min_m.x(), door->centre_m.x() - door->width_m / 2);
+  EXPECT_GE(w.home_max_m.x(), door->centre_m.x() + door->width_m / 2);
+  EXPECT_GE(w.home_max_m.y() - w.home_min_m.y(), 1.5);
+  EXPECT_FALSE(door->has_leaf);  // nothing swung into the open floor where LIMBO halts him
 }
 
 TEST(WorldFiles, EveryPartStandsInsideSomeRoomOrWall) {
