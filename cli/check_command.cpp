@@ -9,7 +9,9 @@
 #include "sim/input_error.hpp"
 #include "sim/robot_description.hpp"
 #include "sim/scenario_def.hpp"
+#include "sim/random.hpp"
 #include "sim/scenario_faults.hpp"
+#include "sim/start_clearance.hpp"
 #include "sim/world_def.hpp"
 #include "sim/yaml_reader.hpp"
 
@@ -32,8 +34,11 @@ void checkFile(const std::string& file) {
   } else if (extension == ".yaml" || extension == ".yml") {
     if (isScenario(file)) {
       const scenario::ScenarioDef def = scenario::loadScenario(file);
-      scenario::checkFaultsAgainstWorld(def, world::loadWorld(def.world_file));
-      robot::loadRobot(def.robot_file);
+      const world::WorldDef world = world::loadWorld(def.world_file);
+      scenario::checkFaultsAgainstWorld(def, world);
+      // The start on clear floor (a drawn one: some draw of its region or list is).
+      Rng placements(def.seed);
+      drawClearStart(def, world, robot::loadRobot(def.robot_file), placements);
     } else {
       world::loadWorld(file);
     }

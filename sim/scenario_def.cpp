@@ -74,6 +74,7 @@ std::pair<std::optional<Eigen::Vector2d>, std::optional<Eigen::Vector2d>> readAr
 StartPose readStart(const yaml::Value& value) {
   yaml::Map map(value);
   StartPose start;
+  start.file = value.file();
   start.line = value.line();
   const auto at = map.optional("at_m");
   const auto region = map.optional("region");

@@ -24,6 +24,7 @@ struct StartPose {
   std::optional<Eigen::Vector2d> region_max_m;  ///< set = position drawn in [at_m, region_max_m]
   double heading_rad = 0.0;               ///< fixed heading, or interval low end when drawn
   std::optional<double> heading_max_rad;  ///< set = heading drawn in [heading_rad, heading_max_rad]
+  std::string file;                       ///< the scenario file as named, for messages
   int line = 0;                           ///< where it stands in the file, for messages
 };
 

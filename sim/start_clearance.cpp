@@ -55,7 +55,7 @@ robot::PlanarPose drawClearStart(const scenario::ScenarioDef& scenario, const wo
   else
     message << "the start (" << pose.x_m << ", " << pose.y_m << ") m puts the robot's body into '" << hit->name
             << "': expected a start on clear floor";
-  throw InputError(scenario.file, start.line, message.str());
+  throw InputError(start.file, start.line, message.str());
 }
 
 }  // namespace herbert

@@ -80,6 +80,7 @@ const BrokenFile kBrokenFiles[] = {
     {"scenario_long_duration.yaml", 6},
     {"scenario_far_start.yaml", 5},
     {"scenario_zero_range.yaml", 8},
+    {"scenario_start_in_bench.yaml", 5},  // checked against the world and robot once loaded
     // The faults block (sim/scenario_faults.cpp).
     {"scenario_fault_unknown_sensor.yaml", 9},
     {"scenario_fault_probability.yaml", 9},
