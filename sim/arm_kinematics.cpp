@@ -54,11 +54,7 @@ ArmGeometry ArmGeometry::fromDescription(const robot::RobotDescription& descript
   const Eigen::Vector3d tip_back = frameOrigin(model, "tip_switch_left_back");
   const Eigen::Vector3d tip = pivot + jaw + (tip_front + tip_back) / 2;
   g.tip_from_wrist_m = {tip.x(), tip.z()};
-  const auto base = model.getRoot();
-  for (const auto& c : base->collision_array)
-    if (c->geometry->type == urdf::Geometry::CYLINDER)
-      g.base_radius_m = std::max(g.base_radius_m, static_cast<const urdf::Cylinder&>(*c->geometry).radius);
-  if (g.base_radius_m <= 0.0) throw InputError(description.file, 0, "the root link needs a cylinder collision shape (the round base)");
+  g.base_radius_m = robot::baseCylinder(description).radius_m;
   return g;
 }
 

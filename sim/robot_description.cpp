@@ -342,4 +342,16 @@ RobotDescription loadRobot(const std::string& path) {
   return out;
 }
 
+BaseCylinder baseCylinder(const RobotDescription& robot) {
+  BaseCylinder base;
+  for (const auto& c : robot.model->getRoot()->collision_array) {
+    if (c->geometry->type != urdf::Geometry::CYLINDER) continue;
+    const auto& cylinder = static_cast<const urdf::Cylinder&>(*c->geometry);
+    base.radius_m = std::max(base.radius_m, cylinder.radius);
+    base.top_m = std::max(base.top_m, c->origin.position.z + cylinder.length / 2);
+  }
+  if (base.radius_m <= 0.0) throw InputError(robot.file, 0, "the root link needs a cylinder collision shape (the round base)");
+  return base;
+}
+
 }  // namespace herbert::robot

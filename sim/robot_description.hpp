@@ -53,4 +53,12 @@ std::vector<std::string> requiredJoints();
 /// Loads and checks a URDF. Throws InputError (file:line: what was expected).
 RobotDescription loadRobot(const std::string& path);
 
+/// The round base: the root link's largest collision cylinder.
+struct BaseCylinder {
+  double radius_m = 0.0;  ///< the body's front edge, from its axis
+  double top_m = 0.0;     ///< height of its top above the root link's origin (the floor)
+};
+/// Throws InputError if the root link has no collision cylinder.
+BaseCylinder baseCylinder(const RobotDescription& robot);
+
 }  // namespace herbert::robot

@@ -1,7 +1,5 @@
 #include "sim/start_clearance.hpp"
 
-#include <urdf_model/model.h>
-
 #include <algorithm>
 #include <sstream>
 
@@ -14,18 +12,10 @@ namespace herbert {
 
 namespace {
 
-/// The body's footprint at `pose`: the root link's largest collision cylinder, from the floor up
-/// to its top.
-world::Footprint bodyAt(const robot::RobotDescription& robot, const robot::PlanarPose& pose) {
-  world::Footprint f{.kind = world::Footprint::Kind::Circle, .centre_m = {pose.x_m, pose.y_m}};
-  for (const auto& c : robot.model->getRoot()->collision_array) {
-    if (c->geometry->type != urdf::Geometry::CYLINDER) continue;
-    const auto& cylinder = static_cast<const urdf::Cylinder&>(*c->geometry);
-    f.radius_m = std::max(f.radius_m, cylinder.radius);
-    f.z_max_m = std::max(f.z_max_m, c->origin.position.z + cylinder.length / 2);
-  }
-  if (f.radius_m <= 0.0) throw InputError(robot.file, 0, "the root link needs a cylinder collision shape (the round base)");
-  return f;
+/// The body's footprint on the floor at the origin: its round base, from the floor to its top.
+world::Footprint bodyOf(const robot::RobotDescription& robot) {
+  const robot::BaseCylinder base = robot::baseCylinder(robot);
+  return {.kind = world::Footprint::Kind::Circle, .radius_m = base.radius_m, .z_max_m = base.top_m};
 }
 
 const world::StaticPart* firstHit(const world::WorldDef& world, const world::Footprint& body) {
@@ -40,11 +30,13 @@ robot::PlanarPose drawClearStart(const scenario::ScenarioDef& scenario, const wo
                                  const robot::RobotDescription& robot, Rng& placements) {
   const scenario::StartPose& start = scenario.start;
   const bool drawn = start.region_max_m || !start.choices_m.empty();
+  world::Footprint body = bodyOf(robot);
   const world::StaticPart* hit = nullptr;
   robot::PlanarPose pose;
   for (int attempt = 0; attempt < (drawn ? world::kPlacementAttempts : 1); ++attempt) {
     pose = drawStart(start, placements);
-    hit = firstHit(world, bodyAt(robot, pose));
+    body.centre_m = {pose.x_m, pose.y_m};
+    hit = firstHit(world, body);
     if (!hit) return pose;
   }
   std::ostringstream message;
