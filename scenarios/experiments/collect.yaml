@@ -1,19 +1,21 @@
-# The whole task (report 1, 5.3) in worlds/office.yaml: Herbert starts at home, in the mail room
-# just inside its door and facing out through it, as a trip begins; he follows the corridor's
-# walls, spots a can on a sideboard with the striper, centres it, grasps it, turns round (TAIL)
-# and comes back along the walls; at the mail-room door ORIENT and BALK turn him south through
-# it, LIMBO halts him in the open beyond, TUCK lets the arm go, and DIAGONAL puts the can down.
-# Success: a can set down upright in the home area. The report gives no rate for this; the
-# measured baseline is 1 of 10 (seeds 7000..7009), too low for a regression that could fail.
-# He starts 0.35 to 0.5 m short of the door's wall, centred on it, within 5 degrees of north:
-# near enough that the rings see the jambs (from 0.7 m they see nothing, RETRACE backs him into
-# the open and LIMBO holds him there), and coming at it "from the direction of home", as LOST
-# requires of an outbound robot (5.3).
+# The whole task (report 1, 5.3) in worlds/office.yaml: Herbert starts at home, in the mail room's
+# doorway facing out through it, as a trip begins; he follows the corridor's walls, spots a can on
+# a sideboard with the striper, centres it, grasps it, turns round (TAIL) and comes back along the
+# walls; at the mail-room door ORIENT and BALK turn him south through it, LIMBO halts him in the
+# open beyond, TUCK lets the arm go, and DIAGONAL puts the can down. Success: a can set down
+# upright in the home area. The report gives no rate for this; the measured baseline is 2 of 20
+# (seeds 7000..7019), too low for a regression that could fail.
+# He starts in the doorway, his centre 0.15 to 0.3 m short of the door's wall, within 5 cm of its
+# middle and 5 degrees of north: there both jambs are in the bottom ring's range (positions 2
+# and 13, a door to LOST and BALK, on the four seeds tried), where 0.35 to 0.5 m short of it the
+# rings saw one reading or none, RETRACE backed him into the open and LIMBO held him there for
+# the whole trial (2 of 10). He faces out, coming at the door "from the direction of home", as
+# LOST requires of an outbound robot (5.3).
 name: collect
 world: ../../worlds/office.yaml
 robot: ../../models/herbert.urdf
 start:
-  region: {min_m: [6.95, 3.45], max_m: [7.05, 3.6]}
+  region: {min_m: [6.95, 3.65], max_m: [7.05, 3.8]}
   heading_deg: [85, 95]
 duration_s: 900
 seed: 7000
@@ -24,5 +26,5 @@ failure:
 controller:
   kind: colony
 experiment:
-  trials: 10
-  baseline: {successes: 1, trials: 10}
+  trials: 20
+  baseline: {successes: 2, trials: 20}

@@ -5,8 +5,8 @@ name: short-collect
 world: ../../../worlds/office.yaml
 robot: ../../../models/herbert.urdf
 start:
-  region: {min_m: [6.6, 0.30], max_m: [7.4, 0.40]}
-  heading_deg: [80, 100]
+  region: {min_m: [6.95, 3.65], max_m: [7.05, 3.8]}
+  heading_deg: [85, 95]
 duration_s: 8
 seed: 7000
 success:
