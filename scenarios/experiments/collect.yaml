@@ -6,11 +6,12 @@
 # upright in the home area. The report gives no rate for this; the measured baseline is 2 of 20
 # (seeds 7000..7019), too low for a regression that could fail.
 # He starts in the doorway, his centre 0.15 to 0.3 m short of the door's wall, within 5 cm of its
-# middle and 5 degrees of north: there both jambs are in the bottom ring's range (positions 2
-# and 13, a door to LOST and BALK, on the four seeds tried), where 0.35 to 0.5 m short of it the
-# rings saw one reading or none, RETRACE backed him into the open and LIMBO held him there for
-# the whole trial (2 of 10). He faces out, coming at the door "from the direction of home", as
-# LOST requires of an outbound robot (5.3).
+# middle and 5 degrees of north: there the jambs are in the bottom ring's range (positions 2
+# and 13, a door to LOST and BALK, on 19 of seeds 7000..7019, one jamb on the 20th; tests/cli/
+# collect_start_test.cpp), where 0.35 to 0.5 m short of it the rings saw one reading or none,
+# RETRACE backed him into the open and LIMBO held him there for the whole trial (2 of 10). He
+# faces out, coming at the door "from the direction of home", as LOST requires of an outbound
+# robot (5.3).
 name: collect
 world: ../../worlds/office.yaml
 robot: ../../models/herbert.urdf

@@ -5,8 +5,9 @@ target_link_libraries(scenario_file_tests PRIVATE herbert::sim)
 target_include_directories(scenario_file_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
 # The built `herbert` binary, run as a separate process from the repository root.
-herbert_test(cli_tests cli check_test.cpp run_test.cpp usage_test.cpp sense_test.cpp bench_test.cpp run_herbert.cpp)
-target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
+herbert_test(cli_tests cli check_test.cpp run_test.cpp usage_test.cpp sense_test.cpp collect_start_test.cpp bench_test.cpp
+             run_herbert.cpp)
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json herbert::controller)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cli_tests PRIVATE HERBERT_CLI="$<TARGET_FILE:herbert>")
 add_dependencies(cli_tests herbert)
