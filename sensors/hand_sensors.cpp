@@ -44,12 +44,14 @@ HandSensors::HandSensors(const HandSensorsDef& def, const SensorFaults& faults)
   for (int i = 0; i < 4; ++i) tip_ok_[i] = working(faults, kTipSwitches[i]);
 }
 
-bool HandSensors::fingerBeamBroken(const btCollisionWorld& world, const robot::RobotBody& body) const {
+bool HandSensors::fingerBeamBroken(btCollisionWorld& world, const robot::RobotBody& body, bool was_broken) const {
   const Eigen::Isometry3d beam = body.linkFrame(kFingerBeam);
   const double half = body.jointPosition(arm::kJawJoint) - def_.finger_beam_inset_m;  // a jaw's travel is half the opening
   if (half <= 0.0) return false;
   const Eigen::Vector3d across = beam.linear() * Eigen::Vector3d::UnitX();
-  return worldRayBlocked(world, beam.translation() - half * across, beam.translation() + half * across);
+  const Eigen::Vector3d from = beam.translation() - half * across, to = beam.translation() + half * across;
+  if (worldRayBlocked(world, from, to)) return true;
+  return was_broken && worldSolidNear(world, from, to, def_.finger_beam_hysteresis_m);
 }
 
 std::array<double, 4> HandSensors::tipForces(btCollisionWorld& world, const robot::RobotBody& body,
@@ -82,11 +84,11 @@ std::array<double, 4> HandSensors::tipForces(btCollisionWorld& world, const robo
 
 body::HandReading HandSensors::sample(btCollisionWorld& world, const std::vector<world::Material>& materials,
                                       const std::vector<world::LightDef>& lights, const robot::RobotBody& body,
-                                      double dt_s, double time_s, Rng* noise) const {
+                                      double dt_s, double time_s, bool beam_was_broken, Rng* noise) const {
   body::HandReading r;
   r.time_s = time_s;
   r.status = body::SensorStatus::Good;
-  r.finger_beam_broken = beam_ok_ && fingerBeamBroken(world, body);
+  r.finger_beam_broken = beam_ok_ && fingerBeamBroken(world, body, beam_was_broken);
   const auto forces = tipForces(world, body, dt_s);
   for (int i = 0; i < 4; ++i) r.tip_switches[i] = tip_ok_[i] && tipClosed(forces[i]);
   r.tip_switch_any = std::any_of(r.tip_switches.begin(), r.tip_switches.end(), [](bool b) { return b; });

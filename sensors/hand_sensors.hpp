@@ -53,6 +53,12 @@ struct HandSensorsDef {
   /// The finger beam stops this short of each jaw's face (chosen: the emitter and detector
   /// sit in the jaws' rubber tubes).
   double finger_beam_inset_m = 0.003;
+  /// The beam's detector has hysteresis (chosen: 2 mm; the report gives no circuit): once
+  /// broken, the beam reads clear only when nothing lies within this distance of it. STOP
+  /// freezes the hand as the beam breaks, so a grasped can's near side sits at the beam, a
+  /// millimetre or two inside it; without this, the simulated grip's sub-millimetre creep (a
+  /// degree of rocking) let it read clear in mid-carry and GRAB open the hand.
+  double finger_beam_hysteresis_m = 0.002;
 };
 
 /// Fingertip heights above the table of figure 3-5's three panels (chosen: the report gives
@@ -79,17 +85,19 @@ class HandSensors {
   HandSensors(const HandSensorsDef& def, const SensorFaults& faults);
 
   /// Reads every hand sensor of `body` at `time_s`; `dt_s` is the physics step the contact
-  /// impulses were applied over. `noise` may be null.
+  /// impulses were applied over; `beam_was_broken` is the beam's last physical reading (before
+  /// any injected fault). `noise` may be null.
   body::HandReading sample(btCollisionWorld& world, const std::vector<world::Material>& materials,
                            const std::vector<world::LightDef>& lights, const robot::RobotBody& body, double dt_s,
-                           double time_s, Rng* noise) const;
+                           double time_s, bool beam_was_broken, Rng* noise) const;
 
   /// Normal force (N) pressing each tip switch, in HandReading::tip_switches order.
   std::array<double, 4> tipForces(btCollisionWorld& world, const robot::RobotBody& body, double dt_s) const;
   bool tipClosed(double force_n) const { return force_n >= def_.tip_trip_force_n; }
   bool wristClosed(double pivot_rad) const { return pivot_rad >= def_.wrist_trip_rad; }
-  /// Whether anything of the world lies across the beam between the jaws.
-  bool fingerBeamBroken(const btCollisionWorld& world, const robot::RobotBody& body) const;
+  /// Whether anything of the world lies across the beam between the jaws; or, if it was broken
+  /// at the last reading, within the hysteresis distance of it.
+  bool fingerBeamBroken(btCollisionWorld& world, const robot::RobotBody& body, bool was_broken = false) const;
 
   const HandSensorsDef& def() const { return def_; }
 

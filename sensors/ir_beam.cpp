@@ -2,6 +2,7 @@
 
 #include <BulletCollision/BroadphaseCollision/btBroadphaseInterface.h>
 #include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
+#include <BulletCollision/CollisionShapes/btCapsuleShape.h>
 #include <LinearMath/btAabbUtil2.h>
 
 #include <algorithm>
@@ -143,6 +144,43 @@ bool worldRayBlocked(const btCollisionWorld& world, const Eigen::Vector3d& from,
   AnyWorldHit ray(a, b);
   world.rayTest(a, b, ray);
   return ray.hasHit();
+}
+
+namespace {
+
+/// Whether a world object (statics and cans, as WorldOnlyRay) overlaps the probe it is given.
+struct AnyWorldOverlap : btCollisionWorld::ContactResultCallback {
+  bool met = false;
+  AnyWorldOverlap() {
+    m_collisionFilterGroup = kGroupRobot;
+    m_collisionFilterMask = kGroupStatic | kGroupCan;
+  }
+  bool needsCollision(btBroadphaseProxy* proxy) const override {
+    const auto* object = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+    return world::BuiltWorld::materialOf(*object) >= 0 && ContactResultCallback::needsCollision(proxy);
+  }
+  btScalar addSingleResult(btManifoldPoint& point, const btCollisionObjectWrapper*, int, int,
+                           const btCollisionObjectWrapper*, int, int) override {
+    if (point.getDistance() <= 0) met = true;
+    return 0;
+  }
+};
+
+}  // namespace
+
+bool worldSolidNear(btCollisionWorld& world, const Eigen::Vector3d& from, const Eigen::Vector3d& to, double radius_m) {
+  const Eigen::Vector3d along = to - from;
+  const double length = along.norm();
+  btCapsuleShapeX shape(static_cast<btScalar>(radius_m), static_cast<btScalar>(std::max(0.0, length - 2 * radius_m)));
+  btCollisionObject probe;
+  probe.setCollisionShape(&shape);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = (from + to) / 2;
+  if (length > 0) pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), along).toRotationMatrix();
+  probe.setWorldTransform(toBt(pose));
+  AnyWorldOverlap overlap;
+  world.contactTest(&probe, overlap);
+  return overlap.met;
 }
 
 IrEcho castIrBeam(const btCollisionWorld& world, const std::vector<world::Material>& materials,

@@ -67,5 +67,9 @@ std::optional<RayHit> castWorldRay(const btCollisionWorld& world, const Eigen::V
 /// Whether castWorldRay would find a hit, stopping at the first object met (a lamp's line of
 /// sight, the finger beam: cheaper where something is in the way).
 bool worldRayBlocked(const btCollisionWorld& world, const Eigen::Vector3d& from, const Eigen::Vector3d& to);
+/// Whether some world object comes within `radius_m` of the segment from `from` to `to`, one
+/// that holds the whole segment included (a ray test finds no surface from inside a convex
+/// shape, bullet3 issue 459).
+bool worldSolidNear(btCollisionWorld& world, const Eigen::Vector3d& from, const Eigen::Vector3d& to, double radius_m);
 
 }  // namespace herbert::sensors

@@ -75,7 +75,8 @@ void SensorSet::sampleRings(Simulation& sim) {
 void SensorSet::sampleHand(Simulation& sim) {
   const auto& world = sim.world().def();
   readings_.hand = hand_.sample(sim.physics().dynamics(), world.materials, world.lights, sim.body(), sim.step_s(),
-                                sim.time_s(), &noise_);
+                                sim.time_s(), beam_broken_, &noise_);
+  beam_broken_ = readings_.hand.finger_beam_broken;  // the detector's own state, before any injected fault
   faults_.hand(readings_.hand);
 }
 

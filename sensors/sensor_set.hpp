@@ -80,6 +80,7 @@ class SensorSet {
   Rng noise_;
   SensorFaultInjector faults_;
   body::SensorReadings readings_;
+  bool beam_broken_ = false;  ///< the finger beam's last physical reading (its hysteresis)
   int ring_task_ = -1, hand_task_ = -1, arm_task_ = -1, base_task_ = -1, compass_task_ = -1;
 };
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "sensors/hand_sensors.hpp"
 #include "sensors/sensor_maps.hpp"
@@ -40,6 +41,40 @@ TEST(FingerBeam, BrokenByACanBetweenTheFingersNotBesideThem) {
   EXPECT_TRUE(beamBrokenForCanAt(0.0));
   EXPECT_FALSE(beamBrokenForCanAt(0.11));
   EXPECT_FALSE(beamBrokenForCanAt(-0.11));
+}
+
+/// Whether the beam reads broken, from clear and from broken, with a can on a pedestal between
+/// the open jaws, its near side `gap_m` out beyond the beam's line at their back edge.
+std::pair<bool, bool> beamWithCanBeyondBy(double gap_m) {
+  // 5 cm below the tips: the can's top (12.2 cm up) stays under the jaws' roots, 3" up.
+  const double bottom_z = hardware.park_height_m - 0.05;
+  const auto beamAt = [&] {
+    test::Rig probe(test::emptyWorld(), {}, 240.0, hardware);
+    probe.run({}, 0.2);
+    return probe.sim->body().linkFrame("finger_beam").translation();
+  };
+  const Eigen::Vector3d beam = beamAt();
+  const double can_x = beam.x() + gap_m + 0.033;  // 0.033 m: the can's radius
+  auto w = test::emptyWorld();
+  test::addBox(w, "pedestal", {can_x, beam.y(), bottom_z / 2}, {0.04, 0.04, bottom_z});
+  test::addCan(w, "can", {can_x, beam.y(), bottom_z});
+  test::Rig rig(std::move(w), {}, 240.0, hardware);
+  rig.run({}, 0.2);
+  const HandSensors hand({}, {});
+  auto& world = rig.sim->physics().dynamics();
+  return {hand.fingerBeamBroken(world, rig.sim->body(), false), hand.fingerBeamBroken(world, rig.sim->body(), true)};
+}
+
+// The detector's hysteresis (HandSensorsDef, chosen 2 mm): a can 1 mm clear of the beam does not
+// break it, but keeps a broken beam broken; 4 mm clear, the beam reads clear either way.
+TEST(FingerBeam, OnceBrokenReadsClearOnlyTwoMillimetresClear) {
+  EXPECT_NEAR(HandSensorsDef{}.finger_beam_hysteresis_m, 0.002, 1e-12);
+  const auto [near_from_clear, near_from_broken] = beamWithCanBeyondBy(0.001);
+  EXPECT_FALSE(near_from_clear);
+  EXPECT_TRUE(near_from_broken);
+  const auto [far_from_clear, far_from_broken] = beamWithCanBeyondBy(0.004);
+  EXPECT_FALSE(far_from_clear);
+  EXPECT_FALSE(far_from_broken);
 }
 
 // 3.2: "about 5 ounces" (1.39 N). Expected: open at 1.2 N, closed at 1.6 N.
