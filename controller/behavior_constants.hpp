@@ -156,8 +156,11 @@ inline constexpr int kLostTolerance = compassCounts(55);
 /// the compass's 3-bit local consistency.
 inline constexpr int kOrientDeadband = compassCounts(11.25);
 /// LOST "forces the hand to close for a length of time", renewed at each door on the way home.
-/// Chosen 60 s: long enough to follow walls to the next door.
-inline constexpr TimeNs kLostHold_ns = milliseconds(60'000);
+/// Chosen 30 s: long enough to follow walls to the next door (the strategic experiment), and
+/// run out when a homeward robot, which renews it passing the home door itself, presses its can
+/// on the floor there: 40 to 56 s after the door in the collection task. Held 60 s, LOST closed
+/// the hand again on the can DEPOSIT had just let go, and HOIST lifted it back up.
+inline constexpr TimeNs kLostHold_ns = milliseconds(30'000);
 /// A door: "both a narrow aperture (3-5 readings) and a wide aperture (> 8 readings)".
 inline constexpr int kDoorNarrowMin = 3;
 inline constexpr int kDoorNarrowMax = 5;

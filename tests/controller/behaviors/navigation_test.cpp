@@ -176,7 +176,7 @@ TEST_F(Behaviors, LostClosesTheHandAtADoorNotApproachedFromHome) {
   EXPECT_EQ(said("LOST.fingers", w), "close");
   EXPECT_EQ(winner(Resource::Fingers, 1), "LOST");
   EXPECT_EQ(last_.commands.fingers.close, true);
-  // It goes on "for a length of time" (kLostHold_ns, 60 s) after the door...
+  // It goes on "for a length of time" (kLostHold_ns, 30 s) after the door...
   const Window after = hold({}, kLostHold_ns + 2 * s);
   EXPECT_NEAR(static_cast<double>(*last("LOST.fingers", after) - after.from),
               static_cast<double>(kLostHold_ns), static_cast<double>(2 * kAnswer_ns));
