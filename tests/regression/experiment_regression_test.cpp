@@ -119,5 +119,13 @@ TEST(Regression, StrategicNavigationGetsHomeAtItsBaselineRate) {
   expectScenarioMatchesReport("scenarios/experiments/strategic.yaml", 0.7, 20);
 }
 
+// The whole collection task (report 1, 5.3) in worlds/office.yaml. The report gives no rate;
+// the scenario's baseline is the measured 5 of 20 (seeds 7000..7019). This fails when the
+// baseline's 0.25 lies above the interval of a rerun, as at 1 of 20 or fewer: 2.4% odds by
+// chance at a true 0.25.
+TEST(Regression, TheCollectionTaskBringsACanHomeAtItsBaselineRate) {
+  expectScenarioMatchesReport("scenarios/experiments/collect.yaml", 0.25, 20);
+}
+
 }  // namespace
 }  // namespace herbert
