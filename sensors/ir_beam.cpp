@@ -24,6 +24,12 @@ constexpr int kRimRays = 6;
 /// profile, half power at its edge).
 constexpr double kRimWeight = 0.5;
 
+/// Whether a broadphase proxy is one of the world's own objects (statics and cans), not a link
+/// of the robot.
+bool isWorldObject(const btBroadphaseProxy* proxy) {
+  return world::BuiltWorld::materialOf(*static_cast<const btCollisionObject*>(proxy->m_clientObject)) >= 0;
+}
+
 /// The closest hit among the world's own objects only. The world's objects collide only with
 /// the groups of sim/collision_groups.hpp: the ray looks from the robot's side, at statics and
 /// cans.
@@ -33,8 +39,7 @@ struct WorldOnlyRay : btCollisionWorld::ClosestRayResultCallback {
     m_collisionFilterMask = kGroupStatic | kGroupCan;
   }
   bool needsCollision(btBroadphaseProxy* proxy) const override {
-    const auto* object = static_cast<const btCollisionObject*>(proxy->m_clientObject);
-    return world::BuiltWorld::materialOf(*object) >= 0 && ClosestRayResultCallback::needsCollision(proxy);
+    return isWorldObject(proxy) && ClosestRayResultCallback::needsCollision(proxy);
   }
   std::optional<RayHit> result() const {
     if (!hasHit()) return std::nullopt;
@@ -156,8 +161,7 @@ struct AnyWorldOverlap : btCollisionWorld::ContactResultCallback {
     m_collisionFilterMask = kGroupStatic | kGroupCan;
   }
   bool needsCollision(btBroadphaseProxy* proxy) const override {
-    const auto* object = static_cast<const btCollisionObject*>(proxy->m_clientObject);
-    return world::BuiltWorld::materialOf(*object) >= 0 && ContactResultCallback::needsCollision(proxy);
+    return isWorldObject(proxy) && ContactResultCallback::needsCollision(proxy);
   }
   btScalar addSingleResult(btManifoldPoint& point, const btCollisionObjectWrapper*, int, int,
                            const btCollisionObjectWrapper*, int, int) override {
