@@ -41,6 +41,14 @@ struct Bench {
   std::array<std::vector<double>, 4> all_wall_s;  ///< every run's wall time, in order
   double peak_memory_mib = 0.0;
 
+  /// Whether every stage's base ended where the full loop's did: the replay drove one path.
+  bool samePath() const {
+    const robot::PlanarPose& full = stages[3].end;
+    for (const StageRun& s : stages)
+      if (s.end.x_m != full.x_m || s.end.y_m != full.y_m || s.end.yaw_rad != full.yaw_rad) return false;
+    return true;
+  }
+
   double fullToPhysics() const {
     const double physics = stages[0].realTimeFactor();
     return physics > 0.0 ? stages[3].realTimeFactor() / physics : 0.0;
@@ -75,6 +83,7 @@ ordered_json toJson(const Bench& b) {
       {"cpu", b.cpu},
       {"stages", stages},
       {"increments_wall_ms_per_simulated_s", increments},
+      {"same_path", b.samePath()},
       {"full_to_physics_ratio", b.fullToPhysics()},
       {"startup_s", b.startup_s},
       {"peak_memory_mib", b.peak_memory_mib},
@@ -99,7 +108,13 @@ std::string table(const Bench& b) {
                    << std::noshowpos;
     out << '\n';
   }
-  out << std::setprecision(2) << "full loop / physics alone: " << b.fullToPhysics() << '\n'
+  out << std::setprecision(2);
+  if (b.samePath())
+    out << "every stage drove the full loop's path (its commands replayed): the base moved " << b.stages[3].base_moved_m
+        << " m\n";
+  else
+    out << "WARNING: the stages' bases ended in different places: something other than the commands moved the physics\n";
+  out << "full loop / physics alone: " << b.fullToPhysics() << '\n'
       << std::setprecision(1) << "trial start-up: " << 1e3 * b.startup_s << " ms; peak memory: " << b.peak_memory_mib
       << " MiB\n";
   return out.str();
@@ -127,9 +142,11 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& options) {
   throughput->excludes(seconds);
   throughput->excludes(bench->get_option("--seed"));
   bench->footer(
-      "Four fresh trials of the same scenario and seed, each stepped for the simulated seconds asked: physics alone "
-      "(commands held at their defaults), + every sensor but the striper, + the controller, + the striper (what "
-      "`herbert run` does); each is run --repeats times and its fastest run reported. A scripted scenario, or a colony that cannot act "
+      "Four fresh trials of the same scenario and seed, each stepped for the simulated seconds asked: physics alone, "
+      "+ every sensor but the striper, + the controller, + the striper (what `herbert run` does). Every stage applies the "
+      "commands the whole trial applied at each step (recorded once, untimed), so all four drive the same path and each "
+      "increment is that stage's own cost; the colony still ticks in the last two, its commands unused. Each stage is run "
+      "--repeats times and its fastest run reported. A scripted scenario, or a colony that cannot act "
       "on what the striper sees (Seek switched off), does without its sweeps (as in `herbert run`): its last two stages "
       "are the same. Start-up is the time to build one trial (world, robot, striper GL context, colony). "
       "The process is pinned to one CPU. With --throughput the batches run as child processes, unpinned, into a temporary "
@@ -153,10 +170,11 @@ int benchScenario(const BenchOptions& options) {
   bench.cpu = pinToOneCpu();  // before the first GL context starts its threads
   try {
     bench.startup_s = timeStartUp(def, bench.seed);
+    const std::vector<body::ActuatorCommands> applied = recordCommands(def, bench.seed, options.seconds);
     // Round by round, so a burst of load elsewhere on the machine hits every stage alike.
     for (int round = 0; round < bench.repeats; ++round)
       for (std::size_t i = 0; i < kStages.size(); ++i) {
-        const StageRun run = runStage(def, bench.seed, kStages[i], options.seconds);
+        const StageRun run = runStage(def, bench.seed, kStages[i], options.seconds, applied);
         bench.all_wall_s[i].push_back(run.wall_s);
         if (round == 0 || run.wall_s < bench.stages[i].wall_s) bench.stages[i] = run;
       }

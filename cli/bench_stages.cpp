@@ -32,11 +32,26 @@ std::string_view stageName(TrialLoop::Stages stages) {
   return "unknown";
 }
 
-StageRun runStage(const scenario::ScenarioDef& scenario, std::uint64_t seed, TrialLoop::Stages stages, double seconds_asked) {
+std::vector<body::ActuatorCommands> recordCommands(const scenario::ScenarioDef& scenario, std::uint64_t seed,
+                                                   double seconds_asked) {
+  TrialLoop loop(scenario, seed);
+  const auto last_step = static_cast<std::int64_t>(std::llround(seconds_asked / loop.sim().step_s()));
+  std::vector<body::ActuatorCommands> applied;
+  applied.reserve(static_cast<std::size_t>(last_step));
+  for (std::int64_t k = 0; k < last_step; ++k) {
+    applied.push_back(loop.commands());
+    loop.runTo(static_cast<double>(k + 1) * loop.sim().step_s());
+  }
+  return applied;
+}
+
+StageRun runStage(const scenario::ScenarioDef& scenario, std::uint64_t seed, TrialLoop::Stages stages, double seconds_asked,
+                  std::vector<body::ActuatorCommands> applied) {
   StageRun run;
   run.stages = stages;
   const auto built = Clock::now();
   TrialLoop loop(scenario, seed, TrialLoop::Striper::ForTheColony, stages);
+  loop.replay(std::move(applied));
   run.build_s = seconds(Clock::now() - built);
   const auto start = loop.sim().body().basePose();
   const std::int64_t first_step = loop.sim().steps();
@@ -48,6 +63,7 @@ StageRun runStage(const scenario::ScenarioDef& scenario, std::uint64_t seed, Tri
   run.steps = loop.sim().steps() - first_step;
   run.simulated_s = static_cast<double>(run.steps) * loop.sim().step_s();
   const auto end = loop.sim().body().basePose();
+  run.end = end;
   run.base_moved_m = std::hypot(end.x_m - start.x_m, end.y_m - start.y_m);
   return run;
 }

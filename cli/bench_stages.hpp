@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string_view>
+#include <vector>
 
 #include "sim/scenario_def.hpp"
 #include "sim/trial_loop.hpp"
@@ -19,6 +20,7 @@ struct StageRun {
   double wall_s = 0.0;        ///< wall time of the stepping
   double cpu_s = 0.0;         ///< the process's CPU time over the stepping (every thread)
   double base_moved_m = 0.0;  ///< how far the base ended from where it started
+  robot::PlanarPose end;      ///< where the base ended (every stage of one bench ends alike)
 
   double realTimeFactor() const { return wall_s > 0.0 ? simulated_s / wall_s : 0.0; }
   /// Wall milliseconds per simulated second.
@@ -28,9 +30,16 @@ struct StageRun {
 /// "physics", "sensors", "controller" or "full".
 std::string_view stageName(TrialLoop::Stages stages);
 
-/// Builds the trial with `stages` and steps it to `seconds` of simulated time. Throws what the
-/// TrialLoop throws (InputError, std::runtime_error if the physics diverges).
-StageRun runStage(const scenario::ScenarioDef& scenario, std::uint64_t seed, TrialLoop::Stages stages, double seconds);
+/// The commands the whole trial applies at each of its steps up to `seconds` (untimed): what
+/// runStage replays, so that every stage drives the full trial's path.
+std::vector<body::ActuatorCommands> recordCommands(const scenario::ScenarioDef& scenario, std::uint64_t seed,
+                                                   double seconds);
+
+/// Builds the trial with `stages`, replaying `applied` (TrialLoop::replay), and steps it to
+/// `seconds` of simulated time. Throws what the TrialLoop throws (InputError,
+/// std::runtime_error if the physics diverges).
+StageRun runStage(const scenario::ScenarioDef& scenario, std::uint64_t seed, TrialLoop::Stages stages, double seconds,
+                  std::vector<body::ActuatorCommands> applied);
 
 /// Wall time (s) to construct the whole trial's TrialLoop: world build, robot, striper's GL context
 /// and its workspace calibration, the colony.

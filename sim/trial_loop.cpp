@@ -58,7 +58,11 @@ TrialLoop::TrialLoop(const scenario::ScenarioDef& scenario, std::uint64_t seed, 
 
 std::optional<std::string> TrialLoop::step() {
   const bool controller = stages_ >= Stages::Controller;
-  if (controller && !brain_) playScript(scenario_.script, next_script_step_, sim_, commands_);
+  if (!replay_.empty()) {
+    commands_ = replay_[std::min(static_cast<std::size_t>(steps_), replay_.size() - 1)];
+  } else if (controller && !brain_) {
+    playScript(scenario_.script, next_script_step_, sim_, commands_);
+  }
   while (next_knock_ < knocks_.size() && knocks_[next_knock_].first.at_s <= sim_.time_s() + 0.5 * sim_.step_s()) {
     const auto& [knock, can] = knocks_[next_knock_++];
     knockOver(sim_.world().cans()[can], knock.toward_rad);
@@ -77,7 +81,10 @@ std::optional<std::string> TrialLoop::step() {
       }
     }
   }
-  if (controller && brain_) commands_ = brain_->tick(sim_.time_s(), sensors_.readings());
+  if (controller && brain_) {
+    body::ActuatorCommands ticked = brain_->tick(sim_.time_s(), sensors_.readings());
+    if (replay_.empty()) commands_ = ticked;
+  }
   return std::nullopt;
 }
 

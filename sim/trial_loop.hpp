@@ -34,7 +34,7 @@ class TrialLoop {
 
   /// How much of the tick step() runs, each stage adding to the one before (`herbert bench`
   /// times them apart; every trial runs Everything). Below Controller the commands stay at their
-  /// defaults (the base held, the arm stopped) and a script is not played.
+  /// defaults (the base held, the arm stopped) and a script is not played, unless replayed.
   enum class Stages {
     Physics,     ///< only the physics step
     Sensors,     ///< and the sensors that are due (not the striper)
@@ -51,6 +51,15 @@ class TrialLoop {
   std::optional<std::string> step();
   /// Steps until simulated time `at_s`; throws std::runtime_error if the physics diverges.
   void runTo(double at_s);
+
+  /// The commands the next step() applies (latched by the last tick).
+  const body::ActuatorCommands& commands() const { return commands_; }
+  /// From now on step k applies `applied[k]` (steps counted from the trial's start; the last one
+  /// held beyond the end) in place of its own: the colony still ticks at Controller and above, but
+  /// its commands, and a script's, are not applied. Recorded from a full trial with commands(),
+  /// this drives every stage along that trial's path (a trial is deterministic, and neither the
+  /// sensors nor the striper touch the physics), so `herbert bench` times each stage's own cost.
+  void replay(std::vector<body::ActuatorCommands> applied) { replay_ = std::move(applied); }
 
   Simulation& sim() { return sim_; }
   Scheduler& clock() { return clock_; }
@@ -77,6 +86,7 @@ class TrialLoop {
   vision::LovpChain lovp_;  ///< the scripted robot's; the colony's own is in its sensor adapter
   std::optional<vision::CanReport> last_can_;
   body::ActuatorCommands commands_;
+  std::vector<body::ActuatorCommands> replay_;  ///< empty: the trial's own commands
   std::size_t next_script_step_ = 0;
   /// The scenario's knocked cans, in time order, each with its index among the world's cans.
   std::vector<std::pair<scenario::CanKnock, std::size_t>> knocks_;

@@ -2,6 +2,9 @@
 // and a trial is a pure function of its scenario and seed.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "sim/trial.hpp"
 #include "sim/trial_loop.hpp"
 #include "sim_fixtures.hpp"
@@ -84,6 +87,37 @@ TEST(Trial, AColonyThatCannotSeeCansDoesWithoutTheStriper) {
   EXPECT_TRUE(loop.striper()->hasContext());  // made with the trial, not at its first sweep
   loop.runTo(1.2);
   EXPECT_TRUE(loop.striper()->lastSweep().has_value());
+}
+
+// `herbert bench` times each stage on the whole trial's path by replaying its commands. That
+// path is reproduced exactly (the trial is deterministic; sensors and striper do not touch the
+// physics): expected bit-identical end poses. Without the replay the physics stage holds the base
+// where it started (expected: ends elsewhere, the office colony drives 0.13 m in 10 s).
+TEST(Trial, ReplayingATrialsCommandsDrivesItsPathInEveryStage) {
+  const auto office = scenario::loadScenario(test::sourcePath("scenarios/office.yaml"));
+  constexpr double kSeconds = 10.0;
+  std::vector<body::ActuatorCommands> applied;
+  TrialLoop full(office, office.seed);
+  while (full.sim().time_s() < kSeconds - 0.5 * full.sim().step_s()) {
+    applied.push_back(full.commands());
+    ASSERT_FALSE(full.step().has_value());
+  }
+  const robot::PlanarPose end = full.sim().body().basePose();
+  const auto endOf = [&](TrialLoop::Stages stages, bool replayed) {
+    TrialLoop loop(office, office.seed, TrialLoop::Striper::ForTheColony, stages);
+    if (replayed) loop.replay(applied);
+    loop.runTo(kSeconds);
+    return loop.sim().body().basePose();
+  };
+  for (const TrialLoop::Stages stages : {TrialLoop::Stages::Physics, TrialLoop::Stages::Sensors,
+                                         TrialLoop::Stages::Controller, TrialLoop::Stages::Everything}) {
+    const robot::PlanarPose replayed = endOf(stages, true);
+    EXPECT_EQ(replayed.x_m, end.x_m);
+    EXPECT_EQ(replayed.y_m, end.y_m);
+    EXPECT_EQ(replayed.yaw_rad, end.yaw_rad);
+  }
+  const robot::PlanarPose held = endOf(TrialLoop::Stages::Physics, false);
+  EXPECT_GT(std::hypot(held.x_m - end.x_m, held.y_m - end.y_m), 0.05);
 }
 
 }  // namespace
