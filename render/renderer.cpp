@@ -51,6 +51,13 @@ void main() {
 }
 )";
 
+// Depth-only frames (the striper's laser view) need no fragment work: llvmpipe runs whatever
+// shader is bound for every fragment, even with no colour target. The vertex shader is the same,
+// so the depths are the same bits.
+constexpr const char* kDepthOnlyFragmentShader = R"(#version 120
+void main() {}
+)";
+
 GLuint compile(GLenum kind, const char* source) {
   const GLuint shader = glCreateShader(kind);
   glShaderSource(shader, 1, &source, nullptr);
@@ -65,6 +72,38 @@ GLuint compile(GLenum kind, const char* source) {
   return shader;
 }
 
+/// A linked program and its uniforms (-1: not in this program; GL ignores those).
+struct Program {
+  GLuint id = 0;
+  GLint u_model = -1, u_normal_matrix = -1, u_clip = -1, u_eye = -1, u_object = -1, u_colour = -1, u_ambient = -1,
+        u_to_light = -1;
+};
+
+Program link(const char* fragment_source) {
+  Program p;
+  p.id = glCreateProgram();
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader), fs = compile(GL_FRAGMENT_SHADER, fragment_source);
+  glAttachShader(p.id, vs);
+  glAttachShader(p.id, fs);
+  glBindAttribLocation(p.id, 0, "a_position");
+  glBindAttribLocation(p.id, 1, "a_normal");
+  glLinkProgram(p.id);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(p.id, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("render: shaders do not link");
+  p.u_model = glGetUniformLocation(p.id, "u_model");
+  p.u_normal_matrix = glGetUniformLocation(p.id, "u_normal_matrix");
+  p.u_clip = glGetUniformLocation(p.id, "u_clip_from_world");
+  p.u_eye = glGetUniformLocation(p.id, "u_eye");
+  p.u_object = glGetUniformLocation(p.id, "u_object");
+  p.u_colour = glGetUniformLocation(p.id, "u_colour");
+  p.u_ambient = glGetUniformLocation(p.id, "u_ambient");
+  p.u_to_light = glGetUniformLocation(p.id, "u_to_light");
+  return p;
+}
+
 struct GpuMesh {
   GLuint buffer = 0;
   GLsizei vertices = 0;
@@ -74,9 +113,7 @@ struct GpuMesh {
 }  // namespace
 
 struct Renderer::Impl {
-  GLuint program = 0;
-  GLint u_model = -1, u_normal_matrix = -1, u_clip = -1, u_eye = -1, u_object = -1, u_colour = -1,
-        u_ambient = -1, u_to_light = -1;
+  Program shaded, depth_only;
   std::vector<GpuMesh> meshes;
   /// One framebuffer per image size asked for (a sensor alternating two views would otherwise
   /// reallocate at every frame).
@@ -119,27 +156,8 @@ const Renderer::Impl::Framebuffer& Renderer::Impl::framebuffer(int width, int he
 
 Renderer::Renderer(GlContext& context) : impl_(std::make_unique<Impl>()) {
   context.makeCurrent();
-  Impl& s = *impl_;
-  s.program = glCreateProgram();
-  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader), fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  glAttachShader(s.program, vs);
-  glAttachShader(s.program, fs);
-  glBindAttribLocation(s.program, 0, "a_position");
-  glBindAttribLocation(s.program, 1, "a_normal");
-  glLinkProgram(s.program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(s.program, GL_LINK_STATUS, &ok);
-  if (!ok) throw std::runtime_error("render: shaders do not link");
-  s.u_model = glGetUniformLocation(s.program, "u_model");
-  s.u_normal_matrix = glGetUniformLocation(s.program, "u_normal_matrix");
-  s.u_clip = glGetUniformLocation(s.program, "u_clip_from_world");
-  s.u_eye = glGetUniformLocation(s.program, "u_eye");
-  s.u_object = glGetUniformLocation(s.program, "u_object");
-  s.u_colour = glGetUniformLocation(s.program, "u_colour");
-  s.u_ambient = glGetUniformLocation(s.program, "u_ambient");
-  s.u_to_light = glGetUniformLocation(s.program, "u_to_light");
+  impl_->shaded = link(kFragmentShader);
+  impl_->depth_only = link(kDepthOnlyFragmentShader);
 }
 
 Renderer::~Renderer() {
@@ -148,7 +166,8 @@ Renderer::~Renderer() {
     glDeleteRenderbuffers(3, f.attachments);
   }
   for (GpuMesh& m : impl_->meshes) glDeleteBuffers(1, &m.buffer);
-  glDeleteProgram(impl_->program);
+  glDeleteProgram(impl_->shaded.id);
+  glDeleteProgram(impl_->depth_only.id);
 }
 
 int Renderer::addMesh(const MeshData& mesh) {
@@ -189,19 +208,21 @@ void Renderer::render(const Scene& scene, const Camera& camera, const Passes& pa
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
   glDisable(GL_DITHER);
-  const float no_object[4] = {0, 0, 0, -1}, sky[4] = {1, 1, 1, 1};
-  if (passes.geometry) glClearBufferfv(GL_COLOR, 0, no_object);
+  // The geometry target is not cleared (16 bytes a pixel, a seventh of a striper render): a pixel
+  // no fragment reached keeps the cleared depth, and is read back as no object.
+  const float sky[4] = {1, 1, 1, 1};
   if (passes.colour) glClearBufferfv(GL_COLOR, 1, sky);
   glClear(GL_DEPTH_BUFFER_BIT);
 
-  glUseProgram(s.program);
+  const Program& program = colour_writes ? s.shaded : s.depth_only;
+  glUseProgram(program.id);
   const Eigen::Matrix4f clip = camera.clipFromWorld().cast<float>();
-  glUniformMatrix4fv(s.u_clip, 1, GL_FALSE, clip.data());
+  glUniformMatrix4fv(program.u_clip, 1, GL_FALSE, clip.data());
   const Eigen::Vector3f eye = camera.pose.translation().cast<float>();
-  glUniform3fv(s.u_eye, 1, eye.data());
-  glUniform3fv(s.u_ambient, 1, scene.ambient_rgb.data());
+  glUniform3fv(program.u_eye, 1, eye.data());
+  glUniform3fv(program.u_ambient, 1, scene.ambient_rgb.data());
   const Eigen::Vector3f to_light = (-scene.light_direction.normalized()).cast<float>();
-  glUniform3fv(s.u_to_light, 1, to_light.data());
+  glUniform3fv(program.u_to_light, 1, to_light.data());
   glEnableVertexAttribArray(0);
   glEnableVertexAttribArray(1);
   const ViewVolume seen(camera);
@@ -211,10 +232,10 @@ void Renderer::render(const Scene& scene, const Camera& camera, const Passes& pa
     if (!seen.mayContain(instance.pose * mesh.bounds.centre_m, mesh.bounds.radius_m)) continue;
     const Eigen::Matrix4f model = instance.pose.matrix().cast<float>();
     const Eigen::Matrix3f normal_matrix = instance.pose.linear().inverse().transpose().cast<float>();
-    glUniformMatrix4fv(s.u_model, 1, GL_FALSE, model.data());
-    glUniformMatrix3fv(s.u_normal_matrix, 1, GL_FALSE, normal_matrix.data());
-    glUniform1f(s.u_object, static_cast<float>(i));
-    glUniform3fv(s.u_colour, 1, scene.materials.at(static_cast<std::size_t>(instance.material)).colour_rgb.data());
+    glUniformMatrix4fv(program.u_model, 1, GL_FALSE, model.data());
+    glUniformMatrix3fv(program.u_normal_matrix, 1, GL_FALSE, normal_matrix.data());
+    glUniform1f(program.u_object, static_cast<float>(i));
+    glUniform3fv(program.u_colour, 1, scene.materials.at(static_cast<std::size_t>(instance.material)).colour_rgb.data());
     glBindBuffer(GL_ARRAY_BUFFER, mesh.buffer);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
@@ -260,12 +281,16 @@ void Renderer::render(const Scene& scene, const Camera& camera, const Passes& pa
       const double up = (2 * (r + 0.5) / camera.height_px - 1) * tan_y;
       for (int c = 0; c < camera.width_px; ++c) {
         const std::size_t p = frame.index(c, r);
+        frame.position_m[p] = Eigen::Vector3f::Zero();
+        if (frame.depth_m[p] == std::numeric_limits<float>::infinity()) {
+          frame.normal[p] = Eigen::Vector3f::Zero();
+          frame.object[p] = -1;
+          continue;
+        }
         frame.normal[p] = Eigen::Vector3f(rgba[4 * p], rgba[4 * p + 1], rgba[4 * p + 2]);
         // ids are whole numbers: rounded inline (std::lround, a library call, was 3% of a render)
         const float id = rgba[4 * p + 3];
-        frame.object[p] = static_cast<std::int32_t>(id + (id >= 0 ? 0.5f : -0.5f));
-        frame.position_m[p] = Eigen::Vector3f::Zero();
-        if (frame.object[p] < 0) continue;
+        frame.object[p] = static_cast<std::int32_t>(id + 0.5f);
         const double d = frame.depth_m[p], left = lefts[static_cast<std::size_t>(c)];
         frame.position_m[p] = (origin + rotation * Eigen::Vector3d(d, left * d, up * d)).cast<float>();
       }

@@ -69,6 +69,24 @@ TEST(Render, SameSceneTwiceIsBitIdentical) {
   EXPECT_EQ(a.object, b.object);
 }
 
+// The geometry target is not cleared between frames: a pixel the cube covered in one frame and
+// nothing covers in the next must read as no object (id -1, zero normal and position), not as
+// the cube again. A depth-only frame (the striper's laser view) in between must not disturb it.
+TEST(Render, APixelNothingCoversReadsAsNoObjectAfterAFrameThatCoveredIt) {
+  CubeScene s;
+  Frame f;
+  s.renderer.render(s.scene, s.camera, Passes{false, false, true}, f);
+  const std::size_t centre = f.index(32, 32);
+  ASSERT_EQ(f.object[centre], 0);
+  s.renderer.render(s.scene, s.camera, Passes{false, true, false}, f);
+  s.scene.instances[0].pose.translation() = Eigen::Vector3d(1.05, 0.5, 0);  // out of the centre's ray
+  s.renderer.render(s.scene, s.camera, Passes{false, false, true}, f);
+  EXPECT_EQ(f.object[centre], -1);
+  EXPECT_EQ(f.normal[centre], Eigen::Vector3f::Zero());
+  EXPECT_EQ(f.position_m[centre], Eigen::Vector3f::Zero());
+  EXPECT_TRUE(std::isinf(f.depth_m[centre]));
+}
+
 TEST(Render, LoadsAMeshThroughAssimp) {
   const MeshData hand = loadMesh(std::string(HERBERT_SOURCE_DIR) + "/models/meshes/hand.obj");
   EXPECT_GT(hand.triangles(), 10u);
