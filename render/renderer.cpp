@@ -4,10 +4,12 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/view_volume.hpp"
@@ -125,6 +127,7 @@ struct Renderer::Impl {
   std::vector<Framebuffer> framebuffers;
   std::vector<float> rgba;  ///< read-back scratch, kept between frames
   std::vector<double> lefts;  ///< per column: the ray's leftward slope (scratch)
+  std::vector<std::pair<double, std::size_t>> order;  ///< instances drawn, nearest centre first (scratch)
 
   const Framebuffer& framebuffer(int width, int height);
 };
@@ -225,11 +228,22 @@ void Renderer::render(const Scene& scene, const Camera& camera, const Passes& pa
   glUniform3fv(program.u_to_light, 1, to_light.data());
   glEnableVertexAttribArray(0);
   glEnableVertexAttribArray(1);
+  // Nearest first: llvmpipe tests depth before it shades, so hidden surfaces cost no shading (a
+  // sixth of an office camera view). The order decides nothing else, ties of exactly equal
+  // depth aside; ids stay instance indices.
   const ViewVolume seen(camera);
+  std::vector<std::pair<double, std::size_t>>& order = s.order;
+  order.clear();
   for (std::size_t i = 0; i < scene.instances.size(); ++i) {
     const Instance& instance = scene.instances[i];
     const GpuMesh& mesh = s.meshes.at(static_cast<std::size_t>(instance.mesh));
-    if (!seen.mayContain(instance.pose * mesh.bounds.centre_m, mesh.bounds.radius_m)) continue;
+    const Eigen::Vector3d centre = instance.pose * mesh.bounds.centre_m;
+    if (seen.mayContain(centre, mesh.bounds.radius_m)) order.emplace_back((centre - camera.pose.translation()).squaredNorm(), i);
+  }
+  std::sort(order.begin(), order.end());
+  for (const auto& [distance2, i] : order) {
+    const Instance& instance = scene.instances[i];
+    const GpuMesh& mesh = s.meshes.at(static_cast<std::size_t>(instance.mesh));
     const Eigen::Matrix4f model = instance.pose.matrix().cast<float>();
     const Eigen::Matrix3f normal_matrix = instance.pose.linear().inverse().transpose().cast<float>();
     glUniformMatrix4fv(program.u_model, 1, GL_FALSE, model.data());

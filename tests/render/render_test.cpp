@@ -87,6 +87,27 @@ TEST(Render, APixelNothingCoversReadsAsNoObjectAfterAFrameThatCoveredIt) {
   EXPECT_TRUE(std::isinf(f.depth_m[centre]));
 }
 
+// Instances are drawn nearest first, but a pixel's id is its instance's index in the scene: a
+// cube at 2 m listed first, half hidden by one at 1 m listed second. Expected on the axis: id 1
+// at 0.95 m (the near face); 0.15 m to the side at 2 m, only the far cube: id 0 at 1.9 m.
+TEST(Render, ObjectIdsAreInstanceIndicesWhateverTheDrawOrder) {
+  CubeScene s;
+  Instance near = s.scene.instances[0];
+  near.pose = Eigen::Isometry3d(Eigen::Translation3d(1.0, 0, 0));
+  s.scene.instances[0].mesh = s.renderer.addMesh(boxMesh({0.3, 0.3, 0.3}));
+  s.scene.instances[0].pose.translation() = Eigen::Vector3d(2.0, 0.1, 0);
+  s.scene.instances.push_back(near);
+  const Frame f = s.renderer.render(s.scene, s.camera, Passes{false, true, true});
+  const std::size_t axis = f.index(32, 32);
+  EXPECT_EQ(f.object[axis], 1);
+  EXPECT_NEAR(f.depth_m[axis], 0.95, 1e-4);
+  const auto side = s.camera.project(Eigen::Vector3d(1.85, 0.15, 0));
+  ASSERT_TRUE(side.has_value());
+  const std::size_t beside = f.index(static_cast<int>(side->x()), static_cast<int>(side->y()));
+  EXPECT_EQ(f.object[beside], 0);
+  EXPECT_NEAR(f.depth_m[beside], 1.85, 1e-3);
+}
+
 TEST(Render, LoadsAMeshThroughAssimp) {
   const MeshData hand = loadMesh(std::string(HERBERT_SOURCE_DIR) + "/models/meshes/hand.obj");
   EXPECT_GT(hand.triangles(), 10u);
