@@ -136,7 +136,7 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& options) {
   CLI::Option* throughput = bench->add_flag(
       "--throughput", options.throughput,
       "Instead: run the scenario's batch (herbert batch) with --jobs 1 and --jobs 2 and compare trials per minute");
-  bench->add_option("--trials", options.trials, "With --throughput: trials per batch (default 8)")
+  bench->add_option("--trials", options.trials, "With --throughput: trials per batch (default 24)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000}))
       ->needs(throughput);
   throughput->excludes(seconds);

@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "batch/results_db.hpp"
 #include "cli/bench_io.hpp"
 #include "cli/exit_status.hpp"
 #include "cli/scenario_input.hpp"
@@ -38,6 +39,7 @@ constexpr std::array<int, 2> kJobs = {1, 2};
 
 struct BatchRun {
   double wall_s = 0.0;
+  double trials_s = 0.0;  ///< the trials' own wall times, summed (the database's wall_times)
   std::string summary;  ///< the batch's last line, its rate and interval, less the database it names (a temporary one)
 };
 
@@ -80,6 +82,8 @@ BatchRun runBatch(const std::string& scenario_file, std::int64_t trials, int job
   if (code != kExitRan && code != kExitBelowMinSuccess)
     throw std::runtime_error("herbert batch --jobs " + std::to_string(jobs) + " exited " + std::to_string(code) + ": " +
                              run.summary);
+  for (const batch::TrialRecord& r : batch::ResultsDb((out_dir / "results.sqlite").string(), batch::ResultsDb::Mode::ReadOnly).records())
+    run.trials_s += r.wall_time_s;
   return run;
 }
 
@@ -89,8 +93,12 @@ struct Throughput {
   int repeats = 1;
   long cpus_online = 0;
   std::array<std::vector<double>, 2> wall_s;  ///< every run, by kJobs index
+  std::array<double, 2> busy{};               ///< the fastest run's share of jobs x wall time spent in trials
   std::array<std::string, 2> summary;
 
+  std::size_t fastestRun(std::size_t j) const {
+    return static_cast<std::size_t>(std::min_element(wall_s[j].begin(), wall_s[j].end()) - wall_s[j].begin());
+  }
   double fastest(std::size_t j) const {
     double best = wall_s[j].front();
     for (double w : wall_s[j]) best = std::min(best, w);
@@ -106,6 +114,7 @@ ordered_json toJson(const Throughput& t) {
     runs[std::to_string(kJobs[j])] = {{"wall_s", t.fastest(j)},
                                       {"wall_s_of_each_run", t.wall_s[j]},
                                       {"trials_per_minute", t.trialsPerMinute(j)},
+                                      {"workers_busy", t.busy[j]},
                                       {"batch_summary", t.summary[j]}};
   return {{"scenario", t.scenario},
           {"trials", t.trials},
@@ -120,11 +129,13 @@ std::string table(const Throughput& t) {
   out << t.scenario << ": a batch of " << t.trials << " trials with --jobs 1 and --jobs 2 (fastest of " << t.repeats
       << ", alternating), " << t.cpus_online << " CPUs online\n"
       << std::left << std::setw(6) << "jobs" << std::right << std::setw(10) << "wall s" << std::setw(14)
-      << "trials/min" << '\n';
+      << "trials/min" << std::setw(16) << "workers busy" << '\n';
   for (std::size_t j = 0; j < kJobs.size(); ++j)
     out << std::left << std::setw(6) << kJobs[j] << std::right << std::fixed << std::setprecision(2) << std::setw(10)
-        << t.fastest(j) << std::setw(14) << t.trialsPerMinute(j) << '\n';
-  out << std::setprecision(2) << "jobs 2 / jobs 1: " << t.ratio() << '\n';
+        << t.fastest(j) << std::setw(14) << t.trialsPerMinute(j) << std::setprecision(1) << std::setw(15)
+        << 100 * t.busy[j] << "%\n";
+  out << std::setprecision(2) << "jobs 2 / jobs 1: " << t.ratio()
+      << " (workers idle: start-up, and the batch's end, when one worker has no trial left)\n";
   return out.str();
 }
 
@@ -146,6 +157,7 @@ int benchThroughput(const BenchOptions& options) {
       const BatchRun run = runBatch(options.scenario_file, t.trials, kJobs[j], dir.path() / name,
                                     dir.path() / (name + ".log"));
       t.wall_s[j].push_back(run.wall_s);
+      if (t.fastestRun(j) == t.wall_s[j].size() - 1) t.busy[j] = run.trials_s / (kJobs[j] * run.wall_s);
       t.summary[j] = run.summary;
     }
   const std::string json = toJson(t).dump(2);

@@ -11,9 +11,10 @@
 
 namespace herbert::cli {
 
-/// Trials per batch when --trials is not given (chosen: a few minutes of the office at --jobs 1,
-/// and even, so two workers end together).
-inline constexpr std::int64_t kThroughputTrials = 8;
+/// Trials per batch when --trials is not given (chosen: office trials take 1 to 4 s each, and at
+/// the batch's end one worker waits for the other's last trial; over 8 trials that wait cost
+/// jobs 2 a tenth of its time, over 24 (about a minute at --jobs 1) a fiftieth).
+inline constexpr std::int64_t kThroughputTrials = 24;
 
 /// Measures and reports; returns the exit status.
 int benchThroughput(const BenchOptions& options);
