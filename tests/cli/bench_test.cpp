@@ -37,8 +37,10 @@ TEST(Bench, ReportsEveryStageAsJson) {
     EXPECT_NEAR(s["simulated_s"].get<double>(), 0.5, step_s);
     EXPECT_EQ(s["wall_s_of_each_run"].size(), 3u);  // --repeats defaults to 3
   }
-  // Physics alone holds the commands at their defaults: the base stays where it was put.
-  EXPECT_LT(stages["physics"]["base_moved_m"].get<double>(), 0.005);
+  // Every stage replays the full trial's commands: each base ends where the full loop's did.
+  EXPECT_TRUE(json["same_path"].get<bool>());
+  for (const char* name : {"physics", "sensors", "controller"})
+    EXPECT_EQ(stages[name]["base_moved_m"].get<double>(), stages["full"]["base_moved_m"].get<double>()) << name;
   for (const char* added : {"sensors", "controller", "striper"})
     EXPECT_TRUE(json["increments_wall_ms_per_simulated_s"].contains(added)) << added;
   EXPECT_GT(json["peak_memory_mib"].get<double>(), 0.0);
@@ -102,6 +104,9 @@ TEST(BenchThroughput, ReportsTrialsPerMinuteAtOneAndTwoJobs) {
     ASSERT_GT(wall_s, 0.0);
     EXPECT_NEAR(j["trials_per_minute"].get<double>(), 60.0 * 2 / wall_s, 1e-9 * 60.0 * 2 / wall_s);
     EXPECT_EQ(j["wall_s_of_each_run"].size(), 1u);
+    // The share of jobs x wall time the workers spent in trials: the trials run inside the batch.
+    EXPECT_GT(j["workers_busy"].get<double>(), 0.0);
+    EXPECT_LE(j["workers_busy"].get<double>(), 1.0);
     // The batch's own summary line: two trials of bench-lab.
     EXPECT_NE(j["batch_summary"].get<std::string>().find("bench-lab"), std::string::npos) << j["batch_summary"];
   }
