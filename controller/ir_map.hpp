@@ -23,6 +23,11 @@ namespace herbert::controller::ir_map {
 
 inline constexpr int kPositions = 16;
 
+/// The position sets above, as the farthest distance from straight ahead each takes in.
+inline constexpr int kFrontQuadrant = 1;  ///< the front 4 sensors (VEER)
+inline constexpr int kFrontPortion = 2;   ///< the front 6 sensors (HUG)
+inline constexpr int kFrontHalf = 3;      ///< the front half (LIMBO)
+
 /// Bit i set: position i sees something.
 using Map = std::uint16_t;
 

@@ -90,7 +90,7 @@ ModuleDef veer() {
           .board = "avoid",
           .inputs = {std::string(s::kIrRings)},
           .outputs = {rotatePort()},
-          .applicable = onMap([](ir_map::Map map) { return ir_map::anyWithin(map, 1); }),
+          .applicable = onMap([](ir_map::Map map) { return ir_map::anyWithin(map, ir_map::kFrontQuadrant); }),
           .transfer = [](const InputPorts& in, OutputPorts& out) {
             out.send("rotate", ir_map::veer(*ring(in)));
           }};
@@ -105,7 +105,7 @@ ModuleDef limbo() {
           .board = "thigmo",
           .inputs = {std::string(s::kIrRings)},
           .outputs = {translatePort()},
-          .applicable = onMap([](ir_map::Map map) { return !ir_map::anyWithin(map, 3); }, mergedRing),
+          .applicable = onMap([](ir_map::Map map) { return !ir_map::anyWithin(map, ir_map::kFrontHalf); }, mergedRing),
           .transfer = translate(BaseDrive::Hold)};
 }
 
@@ -129,7 +129,7 @@ ModuleDef hug() {
           .board = "thigmo",
           .inputs = {std::string(s::kIrRings)},
           .outputs = {rotatePort()},
-          .applicable = onMap([](ir_map::Map map) { return !ir_map::anyWithin(map, 2) && ir_map::hug(map); }, mergedRing),
+          .applicable = onMap([](ir_map::Map map) { return !ir_map::anyWithin(map, ir_map::kFrontPortion) && ir_map::hug(map); }, mergedRing),
           .transfer = [](const InputPorts& in, OutputPorts& out) {
             out.send("rotate", *ir_map::hug(*mergedRing(in)));
           }};

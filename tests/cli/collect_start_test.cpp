@@ -37,7 +37,7 @@ TEST(CollectStart, TheRingsSeeTheHomeDoorFromTheStart) {
     ASSERT_EQ(run.status, 0) << run.err;
     const auto json = nlohmann::json::parse(run.out);
     const controller::ir_map::Map map = controller::ir_map::merge({detectedBits(json["ir_bottom"]), detectedBits(json["ir_top"])});
-    EXPECT_TRUE(controller::ir_map::anyWithin(map, 3)) << "seed " << seed << ": nothing in the front half";
+    EXPECT_TRUE(controller::ir_map::anyWithin(map, controller::ir_map::kFrontHalf)) << "seed " << seed << ": nothing in the front half";
     if (controller::ir_map::door(map)) ++doors;
   }
   EXPECT_GE(doors, 18) << "of " << kSeeds;
