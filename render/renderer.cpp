@@ -295,9 +295,8 @@ void Renderer::render(const Scene& scene, const Camera& camera, const Passes& pa
       const double up = (2 * (r + 0.5) / camera.height_px - 1) * tan_y;
       for (int c = 0; c < camera.width_px; ++c) {
         const std::size_t p = frame.index(c, r);
-        frame.position_m[p] = Eigen::Vector3f::Zero();
         if (frame.depth_m[p] == std::numeric_limits<float>::infinity()) {
-          frame.normal[p] = Eigen::Vector3f::Zero();
+          frame.position_m[p] = frame.normal[p] = Eigen::Vector3f::Zero();
           frame.object[p] = -1;
           continue;
         }
