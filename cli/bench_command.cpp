@@ -36,7 +36,8 @@ struct Bench {
   double seconds = 0.0;
   int repeats = 1;
   int cpu = -1;
-  double startup_s = 0.0;
+  double startup_s = 0.0;        ///< the process's first trial (the robot's meshes read by the input check)
+  double startup_later_s = 0.0;  ///< one more (every mesh file already parsed, as a batch worker's later trials)
   std::array<StageRun, 4> stages;                  ///< each stage's fastest run
   std::array<std::vector<double>, 4> all_wall_s;  ///< every run's wall time, in order
   double peak_memory_mib = 0.0;
@@ -86,6 +87,7 @@ ordered_json toJson(const Bench& b) {
       {"same_path", b.samePath()},
       {"full_to_physics_ratio", b.fullToPhysics()},
       {"startup_s", b.startup_s},
+      {"startup_later_s", b.startup_later_s},
       {"peak_memory_mib", b.peak_memory_mib},
   };
 }
@@ -115,7 +117,8 @@ std::string table(const Bench& b) {
   else
     out << "WARNING: the stages' bases ended in different places: something other than the commands moved the physics\n";
   out << "full loop / physics alone: " << b.fullToPhysics() << '\n'
-      << std::setprecision(1) << "trial start-up: " << 1e3 * b.startup_s << " ms; peak memory: " << b.peak_memory_mib
+      << std::setprecision(1) << "trial start-up: " << 1e3 * b.startup_s << " ms (a later trial in the process: "
+      << 1e3 * b.startup_later_s << " ms); peak memory: " << b.peak_memory_mib
       << " MiB\n";
   return out.str();
 }
@@ -148,7 +151,8 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& options) {
       "increment is that stage's own cost; the colony still ticks in the last two, its commands unused. Each stage is run "
       "--repeats times and its fastest run reported. A scripted scenario, or a colony that cannot act "
       "on what the striper sees (Seek switched off), does without its sweeps (as in `herbert run`): its last two stages "
-      "are the same. Start-up is the time to build one trial (world, robot, striper GL context, colony). "
+      "are the same. Start-up is the time to build one trial (world, robot, striper GL context, colony), the process's "
+      "first and then one more, whose mesh files are already parsed (as a batch worker's trials after its first). "
       "The process is pinned to one CPU. With --throughput the batches run as child processes, unpinned, into a temporary "
       "directory, each timed from start to exit (start-up, every trial and the database included); rounds alternate "
       "--jobs 1 and --jobs 2. Exit status: 0 measured, 2 bad input or usage, 1 internal error.");
@@ -170,6 +174,7 @@ int benchScenario(const BenchOptions& options) {
   bench.cpu = pinToOneCpu();  // before the first GL context starts its threads
   try {
     bench.startup_s = timeStartUp(def, bench.seed);
+    bench.startup_later_s = timeStartUp(def, bench.seed);
     const std::vector<body::ActuatorCommands> applied = recordCommands(def, bench.seed, options.seconds);
     // Round by round, so a burst of load elsewhere on the machine hits every stage alike.
     for (int round = 0; round < bench.repeats; ++round)

@@ -45,6 +45,7 @@ TEST(Bench, ReportsEveryStageAsJson) {
     EXPECT_TRUE(json["increments_wall_ms_per_simulated_s"].contains(added)) << added;
   EXPECT_GT(json["peak_memory_mib"].get<double>(), 0.0);
   EXPECT_GT(json["startup_s"].get<double>(), 0.0);
+  EXPECT_GT(json["startup_later_s"].get<double>(), 0.0);
   // A ratio of two wall times: positive, and bounded by nothing else a loaded machine keeps.
   EXPECT_GT(json["full_to_physics_ratio"].get<double>(), 0.0);
 }
