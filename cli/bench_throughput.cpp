@@ -99,11 +99,7 @@ struct Throughput {
   std::size_t fastestRun(std::size_t j) const {
     return static_cast<std::size_t>(std::min_element(wall_s[j].begin(), wall_s[j].end()) - wall_s[j].begin());
   }
-  double fastest(std::size_t j) const {
-    double best = wall_s[j].front();
-    for (double w : wall_s[j]) best = std::min(best, w);
-    return best;
-  }
+  double fastest(std::size_t j) const { return wall_s[j][fastestRun(j)]; }
   double trialsPerMinute(std::size_t j) const { return 60.0 * static_cast<double>(trials) / fastest(j); }
   double ratio() const { return trialsPerMinute(1) / trialsPerMinute(0); }
 };

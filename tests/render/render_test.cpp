@@ -89,7 +89,7 @@ TEST(Render, APixelNothingCoversReadsAsNoObjectAfterAFrameThatCoveredIt) {
 
 // Instances are drawn nearest first, but a pixel's id is its instance's index in the scene: a
 // cube at 2 m listed first, half hidden by one at 1 m listed second. Expected on the axis: id 1
-// at 0.95 m (the near face); 0.15 m to the side at 2 m, only the far cube: id 0 at 1.9 m.
+// at 0.95 m (the near face); 0.15 m to the side, only the far cube: id 0 at its face, 1.85 m.
 TEST(Render, ObjectIdsAreInstanceIndicesWhateverTheDrawOrder) {
   CubeScene s;
   Instance near = s.scene.instances[0];
