@@ -161,9 +161,6 @@ inline constexpr int kOrientDeadband = compassCounts(11.25);
 /// on the floor there: 40 to 56 s after the door in the collection task. Held 60 s, LOST closed
 /// the hand again on the can DEPOSIT had just let go, and HOIST lifted it back up.
 inline constexpr TimeNs kLostHold_ns = milliseconds(30'000);
-/// ORIENT and BALK act while a door is "nearby" (5.3): chosen 2 s after the door pattern was last
-/// seen (20 IR scans; the robot turns 45 degrees or drives 0.5 m in that time).
-inline constexpr TimeNs kDoorPresence_ns = milliseconds(2000);
 /// A door: "both a narrow aperture (3-5 readings) and a wide aperture (> 8 readings)".
 inline constexpr int kDoorNarrowMin = 3;
 inline constexpr int kDoorNarrowMax = 5;

@@ -137,32 +137,23 @@ ModuleDef hug() {
 
 // ---- Strategic (5.3) ------------------------------------------------------------------------
 
-/// On the way home and off the home heading by more than `tolerance` counts.
-Predicate homewardOffBy(int tolerance) {
+/// At a door, on the way home, and off the home heading by more than `tolerance` counts.
+Predicate homewardAtDoorOffBy(int tolerance) {
   return [tolerance](const InputPorts& in) {
     const std::optional<int> off = offBy(in, kHomeHeading);
-    return homeward(in) && off && *off > tolerance;
+    return atDoor(in) && homeward(in) && off && *off > tolerance;
   };
 }
 
-/// "A nearby door" (5.3) for ORIENT and BALK: the door pattern, held by a retriggerable monostable
-/// for kDoorPresence_ns. The pattern flickers while the robot turns at a door ("sparkle", 5.1:
-/// one sensor sees the wall beside the doorway), and each flicker let TREK drive the robot on
-/// into the doorway before it faced home, where the parked hand met the jamb.
-ModeMemoryDef nearbyDoor() {
-  return {.initiation = atDoor, .monostable_ns = kDoorPresence_ns};
-}
-
 /// "ORIENT ... causes the robot to attempt to align itself with the home vector as it passes
-/// through a door"; active near a door (nearbyDoor) on the way home (the fingers closed) while
-/// the heading is more than kOrientDeadband off south.
+/// through a door"; active at a door on the way home (the fingers closed) while the heading is
+/// more than kOrientDeadband off south.
 ModuleDef orient() {
   return {.name = "ORIENT",
           .board = "strategic",
           .inputs = {std::string(s::kIrRings), std::string(s::kCompass), std::string(s::kFingerSeparation)},
           .outputs = {rotatePort()},
-          .applicable = homewardOffBy(kOrientDeadband),
-          .mode = nearbyDoor(),
+          .applicable = homewardAtDoorOffBy(kOrientDeadband),
           .transfer = [](const InputPorts& in, OutputPorts& out) {
             const int error = headingError(*in.get<Heading>(s::kCompass), kHomeHeading);
             out.send("rotate", error > 0 ? kTurnRight : kTurnLeft);
@@ -170,14 +161,13 @@ ModuleDef orient() {
 }
 
 /// "BALK prevents the robot from moving unless it is roughly in line with the home vector"
-/// (+/-30 degrees), near a door (nearbyDoor) on the way home.
+/// (+/-30 degrees), at a door on the way home.
 ModuleDef balk() {
   return {.name = "BALK",
           .board = "strategic",
           .inputs = {std::string(s::kIrRings), std::string(s::kCompass), std::string(s::kFingerSeparation)},
           .outputs = {translatePort()},
-          .applicable = homewardOffBy(kBalkTolerance),
-          .mode = nearbyDoor(),
+          .applicable = homewardAtDoorOffBy(kBalkTolerance),
           .transfer = translate(BaseDrive::Hold)};
 }
 
