@@ -34,10 +34,16 @@ inline constexpr HandPosition kHome{.x_m = 2.5 * behavior::kInch_m, .z_m = 34 * 
 inline constexpr double kAtHomeHalf_m = 2 * behavior::kInch_m;
 /// IN-YARD: chosen within 4" each way.
 inline constexpr double kInYardHalf_m = 4 * behavior::kInch_m;
-/// The logical workspace's inner and far edges and its top (3.1).
-inline constexpr double kSpaceInner_m = (20 - 12.5 / 2) * behavior::kInch_m;
-inline constexpr double kSpaceFar_m = (20 + 12.5 / 2) * behavior::kInch_m;
-inline constexpr double kSpaceTop_m = 39 * behavior::kInch_m;
+/// The logical workspace (3.1): a vertical plane 12.5" wide by 39" high, centred 20" beyond the
+/// robot's edge, from the floor up. The one statement of these numbers: the simulated arm, the
+/// striper's calibration and the plots read them from here.
+inline constexpr double kWorkspaceWidth_m = 12.5 * behavior::kInch_m;
+inline constexpr double kWorkspaceHeight_m = 39 * behavior::kInch_m;
+inline constexpr double kWorkspaceCentreBeyondEdge_m = 20 * behavior::kInch_m;
+/// Its inner and far edges and its top.
+inline constexpr double kSpaceInner_m = kWorkspaceCentreBeyondEdge_m - kWorkspaceWidth_m / 2;
+inline constexpr double kSpaceFar_m = kWorkspaceCentreBeyondEdge_m + kWorkspaceWidth_m / 2;
+inline constexpr double kSpaceTop_m = kWorkspaceHeight_m;
 /// IN-SPACE's boundary, the farther of the two inner ones: chosen 2" beyond the inner edge.
 inline constexpr double kInSpace_m = kSpaceInner_m + 2 * behavior::kInch_m;
 /// ABOVE-SPACE's line, "near the top of its workspace": chosen 2" below the top.

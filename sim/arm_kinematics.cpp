@@ -4,7 +4,6 @@
 
 #include <cmath>
 
-#include "controller/arm_space.hpp"
 #include "sim/input_error.hpp"
 
 namespace herbert::arm {

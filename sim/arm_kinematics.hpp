@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "controller/arm_space.hpp"
 #include "sim/body_interface.hpp"
 #include "sim/robot_description.hpp"
 
@@ -21,11 +22,10 @@ inline constexpr const char* kBracketJoint = "elbow_bracket_pivot";
 inline constexpr const char* kForeRodJoint = "rod_fore_pivot";
 inline constexpr const char* kWristJoint = "wrist";
 
-/// Logical workspace (3.1): a vertical plane 12.5" wide by 39" high centred 20" beyond the
-/// robot's edge, from the floor up.
-inline constexpr double kWorkspaceWidth_m = 12.5 * 0.0254;
-inline constexpr double kWorkspaceHeight_m = 39 * 0.0254;
-inline constexpr double kWorkspaceCentreBeyondEdge_m = 20 * 0.0254;
+/// The logical workspace (3.1), stated once in controller/arm_space.hpp.
+using controller::arm_space::kWorkspaceCentreBeyondEdge_m;
+using controller::arm_space::kWorkspaceHeight_m;
+using controller::arm_space::kWorkspaceWidth_m;
 
 struct ArmGeometry {
   Eigen::Vector2d shoulder_m{0, 0};  ///< shoulder pivot in the arm plane
