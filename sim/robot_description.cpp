@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -82,6 +83,34 @@ int xmlDepth(const std::string& text) {
     i = end;
   }
   return deepest;
+}
+
+/// The offset of the first byte of `text` that is not well-formed UTF-8 (RFC 3629: no overlong
+/// forms, no surrogates, nothing above U+10FFFF), or of its first NUL, which XML forbids; npos
+/// if there is none. TinyXML, which urdfdom also parses with, takes a lead byte's length on
+/// trust in UTF-8 mode and reads past the end of the text when the continuation bytes are
+/// missing (found by fuzz_urdf), so no other bytes may reach it.
+std::size_t firstBadByte(const std::string& text) {
+  const auto byte = [&](std::size_t i) { return i < text.size() ? static_cast<unsigned char>(text[i]) : 0u; };
+  const auto continuation = [&](std::size_t i, unsigned low = 0x80, unsigned high = 0xBF) {
+    return byte(i) >= low && byte(i) <= high;
+  };
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned b = byte(i);
+    std::size_t length = 0;
+    if (b >= 0x01 && b <= 0x7F) length = 1;
+    else if (b >= 0xC2 && b <= 0xDF) length = continuation(i + 1) ? 2 : 0;
+    else if (b >= 0xE0 && b <= 0xEF) {
+      const unsigned low = b == 0xE0 ? 0xA0 : 0x80, high = b == 0xED ? 0x9F : 0xBF;
+      length = continuation(i + 1, low, high) && continuation(i + 2) ? 3 : 0;
+    } else if (b >= 0xF0 && b <= 0xF4) {
+      const unsigned low = b == 0xF0 ? 0x90 : 0x80, high = b == 0xF4 ? 0x8F : 0xBF;
+      length = continuation(i + 1, low, high) && continuation(i + 2) && continuation(i + 3) ? 4 : 0;
+    }
+    if (length == 0) return i;
+    i += length;
+  }
+  return std::string::npos;
 }
 
 /// Reads the URDF's XML once more with line numbers and checks what urdfdom does not.
@@ -320,14 +349,21 @@ RobotDescription loadRobot(const std::string& path) {
   if (!in) throw InputError(path, 0, "cannot open the file");
   if (fs::file_size(path, ec) > kMaxUrdfBytes && !ec)
     throw InputError(path, 0, "the file is larger than " + std::to_string(kMaxUrdfBytes >> 20) + " MiB; no URDF is");
-  std::stringstream text;
-  text << in.rdbuf();
-  if (text.str().find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path, 0, "the file is empty");
-  if (xmlDepth(text.str()) > kDeepestXml)
+  std::stringstream read;
+  read << in.rdbuf();
+  const std::string text = read.str();
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path, 0, "the file is empty");
+  if (const std::size_t bad = firstBadByte(text); bad != std::string::npos) {
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + bad, '\n'));
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(text[bad]));
+    throw InputError(path, line, std::string("the byte ") + hex + " is not UTF-8 text (a URDF is XML in UTF-8, without NUL bytes)");
+  }
+  if (xmlDepth(text) > kDeepestXml)
     throw InputError(path, 0, "XML elements nest more than " + std::to_string(kDeepestXml) + " deep; a URDF nests 5");
 
   TiXmlDocument doc;
-  doc.Parse(text.str().c_str());
+  doc.Parse(text.c_str());
   if (doc.Error()) throw InputError(path, doc.ErrorRow(), std::string("malformed XML: ") + doc.ErrorDesc());
   const TiXmlElement* root = doc.RootElement();
   if (!root) throw InputError(path, 1, "expected the root element <robot>");
@@ -337,7 +373,7 @@ RobotDescription loadRobot(const std::string& path) {
   Checker(path, out).run(*root);
 
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
-  out.model = urdf::parseURDF(text.str());
+  out.model = urdf::parseURDF(text);
   if (!out.model) throw InputError(path, root->Row(), "urdfdom rejected the robot (a loop, or several root links?)");
   return out;
 }

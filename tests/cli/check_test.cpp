@@ -32,6 +32,8 @@ const BrokenFile kBrokenFiles[] = {
     {"urdf_corrupt_mesh.urdf", 9},       // meshes/corrupt.obj is not an OBJ assimp can read
     {"urdf_limits_reversed.urdf", 22},
     {"urdf_missing_frame.urdf", 5},      // no compass link: reported at <robot>
+    {"urdf_not_utf8.urdf", 4},           // a UTF-8 lead byte without its continuation bytes
+    {"urdf_nul_byte.urdf", 3},
     {"scenario_missing_world.yaml", 3},
     {"scenario_unknown_key.yaml", 8},
     {"scenario_nan_duration.yaml", 6},

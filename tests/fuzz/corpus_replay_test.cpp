@@ -56,6 +56,10 @@ const std::vector<Regression> kRegressions = {
     {"urdf/inertia-missing-attribute.urdf", Outcome::Rejected,
      "<inertia> without ixz (the fuzzer merged it into another attribute's name): the error was thrown inside "
      "Eigen's comma initializer, whose destructor then asserted"},
+    {"urdf/utf8-lead-byte-before-nul.urdf", Outcome::Rejected,
+     "the lead byte 0xF0 just before a NUL: TinyXML took its 4-byte length on trust and read past the end of the "
+     "text (heap-buffer-overflow in TiXmlBase::ReadName; whether ASan saw it depended on the heap's layout). Now "
+     "refused as not UTF-8 before TinyXML parses it"},
 };
 
 TEST(FuzzCorpus, EverySeedEndsAsStated) {

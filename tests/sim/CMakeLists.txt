@@ -1,6 +1,7 @@
 herbert_test(sim_tests sim
   robot_description_test.cpp
   bad_numbers_test.cpp
+  urdf_encoding_test.cpp
   robot_body_test.cpp
   arm_test.cpp
   grasp_test.cpp
