@@ -355,9 +355,10 @@ RobotDescription loadRobot(const std::string& path) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path, 0, "the file is empty");
   if (const std::size_t bad = firstBadByte(text); bad != std::string::npos) {
     const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + bad, '\n'));
+    if (text[bad] == '\0') throw InputError(path, line, "a NUL byte, which XML text may not hold");
     char hex[8];
     std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(text[bad]));
-    throw InputError(path, line, std::string("the byte ") + hex + " is not UTF-8 text (a URDF is XML in UTF-8, without NUL bytes)");
+    throw InputError(path, line, std::string("the byte ") + hex + " is not UTF-8 text (a URDF is XML, read as UTF-8)");
   }
   if (xmlDepth(text) > kDeepestXml)
     throw InputError(path, 0, "XML elements nest more than " + std::to_string(kDeepestXml) + " deep; a URDF nests 5");

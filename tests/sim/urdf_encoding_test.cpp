@@ -47,6 +47,16 @@ TEST_F(Utf8Urdf, LoadsTextInEveryLengthOfUtf8) {
   EXPECT_NO_THROW(robot::loadRobot(withComment("0.5\xC2\xB0 \xC3\x85ngstr\xC3\xB6m \xE6\xBC\xA2\xE5\xAD\x97 \xF0\x9F\xA4\x96")));
 }
 
+TEST_F(Utf8Urdf, RejectsANulByteAtItsLine) {
+  try {
+    robot::loadRobot(withComment(std::string("NUL \0 here", 10)));
+    FAIL() << "loaded a URDF holding a NUL byte";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_THAT(e.what(), testing::HasSubstr("a NUL byte"));
+  }
+}
+
 struct BadBytes {
   const char* bytes;
   const char* reported;  ///< the byte the message names: the first one that is not UTF-8
