@@ -3,8 +3,9 @@
 # a sideboard with the striper, centres it, grasps it, turns round (TAIL) and comes back along the
 # walls; at the mail-room door ORIENT and BALK turn him south through it, LIMBO halts him in the
 # open beyond, TUCK lets the arm go, and DIAGONAL puts the can down. Success: a can set down
-# upright in the home area. The report gives no rate for this; the measured baseline is 5 of 20
-# (seeds 7000..7019; tests/regression fails a rerun at 1 of 20 or fewer).
+# upright in the home area. The report gives no rate for this; the measured baseline is 10 of 80
+# (seeds 7000..7079; interval [0.069, 0.215]; the first 20 seeds alone gave 5, the next 60 five
+# more). tests/regression runs 40 of them and fails at 0 of 40.
 # He starts in the doorway, his centre 0.15 to 0.3 m short of the door's wall, within 5 cm of its
 # middle and 5 degrees of north: there the jambs are in the bottom ring's range (positions 2
 # and 13, a door to LOST and BALK, on 19 of seeds 7000..7019, one jamb on the 20th; tests/cli/
@@ -27,5 +28,5 @@ failure:
 controller:
   kind: colony
 experiment:
-  trials: 20
-  baseline: {successes: 5, trials: 20}
+  trials: 80
+  baseline: {successes: 10, trials: 80}

@@ -120,11 +120,13 @@ TEST(Regression, StrategicNavigationGetsHomeAtItsBaselineRate) {
 }
 
 // The whole collection task (report 1, 5.3) in worlds/office.yaml. The report gives no rate;
-// the scenario's baseline is the measured 5 of 20 (seeds 7000..7019). This fails when the
-// baseline's 0.25 lies above the interval of a rerun, as at 1 of 20 or fewer: 2.4% odds by
-// chance at a true 0.25.
+// the scenario's baseline is the measured 10 of 80 (seeds 7000..7079). 40 trials, the most the
+// CI budget holds (a timed-out trial simulates 900 s): this fails when the baseline's 0.125
+// lies above a rerun's interval, which at 40 trials is only at 0 of 40 (upper bound 0.088;
+// 1 of 40 gives 0.129): 0.5% odds by chance at a true 0.125. It catches a collapse of the
+// task, not a small drop.
 TEST(Regression, TheCollectionTaskBringsACanHomeAtItsBaselineRate) {
-  expectScenarioMatchesReport("scenarios/experiments/collect.yaml", 0.25, 20);
+  expectScenarioMatchesReport("scenarios/experiments/collect.yaml", 0.125, 40);
 }
 
 }  // namespace
