@@ -70,6 +70,8 @@ ordered_json toJson(const Bench& b) {
         {"wall_ms_per_simulated_s", s.msPerSimulatedSecond()},
         {"build_s", s.build_s},
         {"base_moved_m", s.base_moved_m},
+        {"solver_sweeps_per_step", s.sweepsPerStep()},
+        {"solver_capped_share", s.cappedShare()},
     };
   }
   ordered_json increments = ordered_json::object();
@@ -79,6 +81,8 @@ ordered_json toJson(const Bench& b) {
       {"scenario", b.scenario},
       {"seed", b.seed},
       {"physics_rate_hz", b.rate_hz},
+      {"solver_iterations", b.stages[3].physics.solver_iterations},
+      {"solver_tolerance_ns", b.stages[3].physics.residual_threshold_ns},
       {"seconds", b.seconds},
       {"repeats", b.repeats},
       {"cpu", b.cpu},
@@ -116,7 +120,11 @@ std::string table(const Bench& b) {
         << " m\n";
   else
     out << "WARNING: the stages' bases ended in different places: something other than the commands moved the physics\n";
-  out << "full loop / physics alone: " << b.fullToPhysics() << '\n'
+  const StageRun& full = b.stages[3];
+  out << std::setprecision(1) << "solver (full loop): " << full.sweepsPerStep() << " sweeps a step of at most "
+      << full.physics.solver_iterations << "; " << 100 * full.cappedShare() << "% of steps stopped there short of "
+      << std::scientific << full.physics.residual_threshold_ns << std::fixed << " N s\n";
+  out << std::setprecision(2) << "full loop / physics alone: " << b.fullToPhysics() << '\n'
       << std::setprecision(1) << "trial start-up: " << 1e3 * b.startup_s << " ms (a later trial in the process: "
       << 1e3 * b.startup_later_s << " ms); peak memory: " << b.peak_memory_mib
       << " MiB\n";
@@ -151,7 +159,8 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& options) {
       "increment is that stage's own cost; the colony still ticks in the last two, its commands unused. Each stage is run "
       "--repeats times and its fastest run reported. A scripted scenario, or a colony that cannot act "
       "on what the striper sees (Seek switched off), does without its sweeps (as in `herbert run`): its last two stages "
-      "are the same. Start-up is the time to build one trial (world, robot, striper GL context, colony), the process's "
+      "are the same. The solver line gives its Gauss-Seidel sweeps a step over the full loop (it stops when no constraint "
+      "row's impulse changed by more than its tolerance in a sweep, or at its cap). Start-up is the time to build one trial (world, robot, striper GL context, colony), the process's "
       "first and then one more, whose mesh files are already parsed (as a batch worker's trials after its first). "
       "The process is pinned to one CPU. With --throughput the batches run as child processes, unpinned, into a temporary "
       "directory, each timed from start to exit (start-up, every trial and the database included); rounds alternate "
@@ -188,6 +197,7 @@ int benchScenario(const BenchOptions& options) {
     return kExitBadInput;
   }
   bench.peak_memory_mib = peakMemoryMiB();
+
 
   const std::string json = toJson(bench).dump(2);
   writeBenchResults(*inputs, options.json_file, table(bench), json);

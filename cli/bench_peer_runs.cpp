@@ -97,9 +97,9 @@ StartComparison compareAtStart(const scenario::ScenarioDef& scenario, std::uint6
   const peer::MujocoScene scene(peer::peerSceneOf(loop, scenario));
   StartComparison start;
   start.mujoco = scene.summary();
-  const btContactSolverInfo& solver = loop.sim().physics().dynamics().getSolverInfo();
-  start.bullet_solver_iterations = solver.m_numIterations;
-  start.bullet_solver_tolerance_ns = std::sqrt(std::max(0.0, solver.m_leastSquaresResidualThreshold));
+  const PhysicsWorldDef& solver = loop.sim().physics().def();
+  start.bullet_solver_iterations = solver.solver_iterations;
+  start.bullet_solver_tolerance_ns = solver.residual_threshold_ns;
   std::vector<double> bullet_m;
   rays.cast(loop.sim(), bullet_m);
   RayAgreement& a = start.rays;

@@ -55,12 +55,17 @@ StageRun runStage(const scenario::ScenarioDef& scenario, std::uint64_t seed, Tri
   run.build_s = seconds(Clock::now() - built);
   const auto start = loop.sim().body().basePose();
   const std::int64_t first_step = loop.sim().steps();
+  const SolverWork work_before = loop.sim().physics().solverWork();
   const double cpu_before = processCpu_s();
   const auto stepping = Clock::now();
   loop.runTo(seconds_asked);
   run.wall_s = seconds(Clock::now() - stepping);
   run.cpu_s = processCpu_s() - cpu_before;
   run.steps = loop.sim().steps() - first_step;
+  const SolverWork work_after = loop.sim().physics().solverWork();
+  run.physics = loop.sim().physics().def();
+  run.solver = {work_after.steps - work_before.steps, work_after.sweeps - work_before.sweeps,
+                work_after.capped - work_before.capped};
   run.simulated_s = static_cast<double>(run.steps) * loop.sim().step_s();
   const auto end = loop.sim().body().basePose();
   run.end = end;

@@ -21,10 +21,18 @@ struct StageRun {
   double cpu_s = 0.0;         ///< the process's CPU time over the stepping (every thread)
   double base_moved_m = 0.0;  ///< how far the base ended from where it started
   robot::PlanarPose end;      ///< where the base ended (every stage of one bench ends alike)
+  SolverWork solver;          ///< the constraint solver's work over the stepping
+  PhysicsWorldDef physics;    ///< the solver's settings the trial was built with
 
   double realTimeFactor() const { return wall_s > 0.0 ? simulated_s / wall_s : 0.0; }
   /// Wall milliseconds per simulated second.
   double msPerSimulatedSecond() const { return simulated_s > 0.0 ? 1e3 * wall_s / simulated_s : 0.0; }
+  double sweepsPerStep() const { return perStep(solver.sweeps); }
+  /// Share of the steps whose solve stopped at the sweep cap short of the tolerance.
+  double cappedShare() const { return perStep(solver.capped); }
+  double perStep(std::int64_t count) const {
+    return solver.steps > 0 ? static_cast<double>(count) / static_cast<double>(solver.steps) : 0.0;
+  }
 };
 
 /// "physics", "sensors", "controller" or "full".

@@ -15,10 +15,15 @@ namespace {
 /// row's impulse in one Gauss-Seidel sweep, squared. Bullet 3.24's own leaves the multibody
 /// rows out, so its early exit stops after one sweep in a world of joints and loops.
 class ConvergingSolver final : public btMultiBodyConstraintSolver {
+ public:
+  /// Sweeps and capped solves so far (PhysicsWorld counts the steps).
+  const SolverWork& work() const { return work_; }
+
  protected:
   btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
                                 btPersistentManifold** manifolds, int numManifolds, btTypedConstraint** constraints,
                                 int numConstraints, const btContactSolverInfo& info, btIDebugDraw* draw) override {
+    ++work_.sweeps;
     before_.clear();
     forEachImpulse([this](btScalar impulse) { before_.push_back(impulse); });
     btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, numBodies, manifolds, numManifolds,
@@ -29,6 +34,9 @@ class ConvergingSolver final : public btMultiBodyConstraintSolver {
       const btScalar change = impulse - before_[k++];
       largest = std::max(largest, change * change);
     });
+    // Bullet's loop stops after this sweep either way (btSequentialImpulseConstraintSolver::
+    // solveGroupCacheFriendlyIterations).
+    if (iteration + 1 >= info.m_numIterations && largest > info.m_leastSquaresResidualThreshold) ++work_.capped;
     return largest;
   }
 
@@ -47,6 +55,7 @@ class ConvergingSolver final : public btMultiBodyConstraintSolver {
   }
 
   std::vector<btScalar> before_;
+  SolverWork work_;
 };
 
 }  // namespace
@@ -57,7 +66,8 @@ PhysicsWorld::PhysicsWorld(const PhysicsWorldDef& def)
       broadphase_(std::make_unique<btDbvtBroadphase>()),
       solver_(std::make_unique<ConvergingSolver>()),
       world_(std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
-                                                          config_.get())) {
+                                                          config_.get())),
+      def_(def) {
   world_->setGravity(btVector3(0, 0, -def.gravity_mps2));
   world_->getSolverInfo().m_numIterations = def.solver_iterations;
   world_->getSolverInfo().m_leastSquaresResidualThreshold = def.residual_threshold_ns * def.residual_threshold_ns;
@@ -71,6 +81,15 @@ PhysicsWorld::PhysicsWorld(const PhysicsWorldDef& def)
 
 PhysicsWorld::~PhysicsWorld() = default;
 
-void PhysicsWorld::step(double dt_s) { world_->stepSimulation(dt_s, 0, dt_s); }
+void PhysicsWorld::step(double dt_s) {
+  world_->stepSimulation(dt_s, 0, dt_s);
+  ++steps_;
+}
+
+SolverWork PhysicsWorld::solverWork() const {
+  SolverWork work = static_cast<const ConvergingSolver&>(*solver_).work();
+  work.steps = steps_;
+  return work;
+}
 
 }  // namespace herbert

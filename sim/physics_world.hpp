@@ -4,6 +4,7 @@
 
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
+#include <cstdint>
 #include <memory>
 
 class btDefaultCollisionConfiguration;
@@ -32,6 +33,16 @@ struct PhysicsWorldDef {
   double error_reduction = 0.5;
 };
 
+/// How hard the constraint solver has worked since the world was made (`herbert bench`).
+struct SolverWork {
+  std::int64_t steps = 0;
+  /// Gauss-Seidel sweeps over the constraint rows, every solve of every step together.
+  std::int64_t sweeps = 0;
+  /// Solves that stopped at solver_iterations with a row still changing by more than the
+  /// tolerance.
+  std::int64_t capped = 0;
+};
+
 class PhysicsWorld {
  public:
   explicit PhysicsWorld(const PhysicsWorldDef& def = {});
@@ -42,6 +53,8 @@ class PhysicsWorld {
   btMultiBodyDynamicsWorld& dynamics() { return *world_; }
   /// Advances exactly one fixed step of dt_s (no Bullet sub-stepping or interpolation).
   void step(double dt_s);
+  SolverWork solverWork() const;
+  const PhysicsWorldDef& def() const { return def_; }
 
  private:
   std::unique_ptr<btDefaultCollisionConfiguration> config_;
@@ -49,6 +62,8 @@ class PhysicsWorld {
   std::unique_ptr<btBroadphaseInterface> broadphase_;
   std::unique_ptr<btMultiBodyConstraintSolver> solver_;
   std::unique_ptr<btMultiBodyDynamicsWorld> world_;
+  PhysicsWorldDef def_;
+  std::int64_t steps_ = 0;
 };
 
 }  // namespace herbert

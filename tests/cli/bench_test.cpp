@@ -41,6 +41,20 @@ TEST(Bench, ReportsEveryStageAsJson) {
   EXPECT_TRUE(json["same_path"].get<bool>());
   for (const char* name : {"physics", "sensors", "controller"})
     EXPECT_EQ(stages[name]["base_moved_m"].get<double>(), stages["full"]["base_moved_m"].get<double>()) << name;
+  // The same path is the same physics, bit for bit: every stage's solver does the same work.
+  const int cap = json["solver_iterations"].get<int>();
+  EXPECT_EQ(cap, 50);  // PhysicsWorldDef's default
+  const double sweeps = stages["full"]["solver_sweeps_per_step"].get<double>();
+  EXPECT_GE(sweeps, 1.0);
+  EXPECT_LE(sweeps, cap);
+  const double capped = stages["full"]["solver_capped_share"].get<double>();
+  EXPECT_GE(capped, 0.0);
+  EXPECT_LE(capped, 1.0);
+  for (const char* name : {"physics", "sensors", "controller"}) {
+    EXPECT_EQ(stages[name]["solver_sweeps_per_step"].get<double>(), sweeps) << name;
+    EXPECT_EQ(stages[name]["solver_capped_share"].get<double>(), capped) << name;
+  }
+  EXPECT_NE(run.err.find("sweeps a step of at most 50"), std::string::npos) << run.err;
   for (const char* added : {"sensors", "controller", "striper"})
     EXPECT_TRUE(json["increments_wall_ms_per_simulated_s"].contains(added)) << added;
   EXPECT_GT(json["peak_memory_mib"].get<double>(), 0.0);

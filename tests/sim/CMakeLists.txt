@@ -8,6 +8,7 @@ herbert_test(sim_tests sim
   base_drive_test.cpp
   scheduler_test.cpp
   physics_health_test.cpp
+  physics_world_test.cpp
   trial_test.cpp
   start_clearance_test.cpp
   sim_fixtures.cpp)
