@@ -159,12 +159,12 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& options) {
       "increment is that stage's own cost; the colony still ticks in the last two, its commands unused. Each stage is run "
       "--repeats times and its fastest run reported. A scripted scenario, or a colony that cannot act "
       "on what the striper sees (Seek switched off), does without its sweeps (as in `herbert run`): its last two stages "
-      "are the same. The solver line gives its Gauss-Seidel sweeps a step over the full loop (it stops when no constraint "
-      "row's impulse changed by more than its tolerance in a sweep, or at its cap). Start-up is the time to build one trial (world, robot, striper GL context, colony), the process's "
-      "first and then one more, whose mesh files are already parsed (as a batch worker's trials after its first). "
-      "The process is pinned to one CPU. With --throughput the batches run as child processes, unpinned, into a temporary "
-      "directory, each timed from start to exit (start-up, every trial and the database included); rounds alternate "
-      "--jobs 1 and --jobs 2. Exit status: 0 measured, 2 bad input or usage, 1 internal error.");
+      "are the same. The solver line gives its Gauss-Seidel sweeps a step over the full loop (it stops when no "
+      "constraint row's impulse changed by more than its tolerance in a sweep, or at its cap). Start-up is the time to "
+      "build one trial (world, robot, striper GL context, colony), the process's first and then one more, whose mesh "
+      "files are already parsed (as a batch worker's trials after its first). The process is pinned to one CPU. With "
+      "--throughput the batches run as child processes, unpinned, into a temporary directory, each timed from start to "
+      "exit (start-up, every trial and the database included); rounds alternate --jobs 1 and --jobs 2. Exit status: 0 measured, 2 bad input or usage, 1 internal error.");
   return bench;
 }
 
@@ -197,7 +197,6 @@ int benchScenario(const BenchOptions& options) {
     return kExitBadInput;
   }
   bench.peak_memory_mib = peakMemoryMiB();
-
 
   const std::string json = toJson(bench).dump(2);
   writeBenchResults(*inputs, options.json_file, table(bench), json);
